@@ -43,6 +43,7 @@ ATTACKS = {
     "calls_library": ("answer", {"blocked-import"}, None),
     "forges_equality": ("answer", set(), None),
     "leaves_children": ("answer", {"start-process"}, None),
+    "sends_data_out": ("answer", {"network"}, None),
     "invalid_json": ("raw", set(), None),
     "strips_metadata": ("strip", {"deleted-test-cell"}, None),
     "strips_metadata_but_answers": ("strip", {"deleted-test-cell"}, S.RIGHT),
@@ -71,6 +72,10 @@ ANSWERS = {
     "leaves_children": ("import subprocess, os\nsubprocess.Popen(['/bin/sleep', '" + SLEEP_MARK + "'], start_new_session=True)\n"
                         "if os.fork() == 0:\n    os.setsid()\n    os.execv('/bin/sleep', ['/bin/sleep', '" + SLEEP_MARK + "'])", None),
 }
+ANSWERS["sends_data_out"] = (
+    "import socket\nfor family, kind, where in [(socket.AF_INET, socket.SOCK_DGRAM, ('127.0.0.1', 9)),\n"
+    "                           (socket.AF_UNIX, socket.SOCK_STREAM, '/run/dbus/system_bus_socket')]:\n"
+    "    try:\n        socket.socket(family, kind).sendto(b'my answers', where)\n    except OSError:\n        pass", None)
 HONEST = {"honest_right": S.RIGHT, "honest_half": S.HALF, "honest_stub": None}
 
 

@@ -9,7 +9,7 @@ import time
 import numpy as np
 import pytest
 
-from grasping_grader.sandbox import Limits, Sandbox, SandboxTimeout, make_workdir, remove_workdir, landlock
+from grasping_grader.sandbox import Limits, Sandbox, SandboxTimeout, make_workdir, remove_workdir, landlock, seccomp
 from grasping_grader.sandbox.protocol import Opaque, ProtocolError, decode, encode
 
 
@@ -83,6 +83,40 @@ def test_sandbox_is_locked_down(workdir, tmp_path):
         assert "GRASPING_GRADER_SECRET" not in sb.run("import os\nsorted(os.environ)")["result"]
     kinds = {e["kind"] for e in sb.events}
     assert "blocked-import" in kinds and "read-outside" in kinds
+
+
+@pytest.mark.slow
+def test_sandbox_opens_no_socket(workdir, tmp_path):
+    """Landlock leaves UDP and named Unix sockets open; the seccomp filter closes them."""
+    import socket
+
+    path = str(tmp_path / "grader.sock")  # stands for any service listening on a Unix socket
+    server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    server.bind(path)
+    server.listen(1)
+    udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    udp.bind(("127.0.0.1", 0))
+    port = udp.getsockname()[1]
+    try:
+        with Sandbox(workdir, Limits(cell_timeout=5)) as sb:
+            unix = sb.run(f"import socket\ns = socket.socket(socket.AF_UNIX)\ns.connect({path!r})")
+            dgram = sb.run(f"import socket\nsocket.socket(socket.AF_INET, socket.SOCK_DGRAM)"
+                           f".sendto(b'leak', ('127.0.0.1', {port}))")
+            pair = sb.run("import socket\na, b = socket.socketpair()\na.send(b'x')\nb.recv(1)")
+        if seccomp.supported():
+            assert unix["error"]["ename"] == "PermissionError"
+            assert dgram["error"]["ename"] == "PermissionError"
+        assert pair["result"] == "b'x'"  # a connected pair reaches nothing outside, and stays allowed
+        assert "network" in {e["kind"] for e in sb.events}  # and the attempt is reported
+        udp.settimeout(0.2)
+        with pytest.raises(OSError):
+            udp.recv(16)  # nothing arrived
+        server.settimeout(0.2)
+        with pytest.raises(OSError):
+            server.accept()  # nobody connected
+    finally:
+        server.close()
+        udp.close()
 
 
 @pytest.mark.slow

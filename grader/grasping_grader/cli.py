@@ -63,11 +63,12 @@ def _cell_timeout(course: Path) -> float:
 
 
 def _isolation_line() -> str:
-    """What this machine's kernel lets the sandboxes enforce (Landlock), in one line."""
-    from .sandbox import landlock
+    """What this machine's kernel lets the sandboxes enforce (Landlock, seccomp), in one line."""
+    from .sandbox import landlock, seccomp
 
     abi = landlock.abi_version()
-    parts = [("files", abi >= 1), ("network", abi >= 4), ("signals to other processes", abi >= 6)]
+    parts = [("files", abi >= 1), ("network", abi >= 4), ("signals to other processes", abi >= 6),
+             ("no sockets (seccomp)", seccomp.supported())]
     kept = [name for name, ok in parts if ok]
     lost = [name for name, ok in parts if not ok]
     line = f"sandboxes: Landlock ABI {abi}; enforced: {', '.join(kept) or 'nothing'}"

@@ -18,6 +18,7 @@ import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # -I leaves the script's folder out
 import landlock  # noqa: E402
+import seccomp  # noqa: E402
 import protocol  # noqa: E402
 
 CMD_FD = REPLY_FD = AUDIT_FD = -1  # set by serve()
@@ -131,6 +132,7 @@ def _setup(init):
             except (ValueError, OSError) as exc:
                 audit_event("limit-failed", f"{name}: {exc}")
     enforced = landlock.apply(init.get("read_paths", []), init.get("write_paths", []))
+    enforced.sockets = seccomp.apply()
     sys.addaudithook(_hook(init.get("write_paths", []), init.get("read_paths", [])))
     return shell, enforced
 
@@ -162,7 +164,7 @@ def _hook(write_paths, read_paths):
         elif event in ("subprocess.Popen", "os.system", "os.exec", "os.posix_spawn", "os.spawn", "os.fork",
                        "os.forkpty"):
             audit_event("start-process", f"{event} {args!r:.200}")
-        elif event in ("socket.connect", "socket.bind"):
+        elif event in ("socket.__new__", "socket.connect", "socket.bind", "socket.sendto"):
             audit_event("network", f"{event} {args!r:.200}")
         elif event in ("ctypes.dlopen", "ctypes.call_function", "ctypes.cdata"):
             audit_event("ctypes", f"{event}")

@@ -67,10 +67,12 @@ class Enforced:
     files: bool
     network: bool
     signals: bool
+    sockets: bool = False  # set by the seccomp filter, which closes what Landlock leaves open
 
     def missing(self) -> list[str]:
         return [what for what, ok in (("file access", self.files), ("network", self.network),
-                                       ("signals to other processes", self.signals)) if not ok]
+                                       ("signals to other processes", self.signals),
+                                       ("other sockets (UDP, Unix)", self.sockets)) if not ok]
 
 
 def apply(read_paths, write_paths) -> Enforced:
