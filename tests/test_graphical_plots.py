@@ -200,3 +200,59 @@ def test_figure_12_21c_draws_a_single_plus_triangle():
 def test_moment_label_drawing_refuses_other_objects():
     with pytest.raises(ValueError, match="regions"):
         draw_moment_labels(cor_region([[0], [0], [1]]))
+
+
+def _projected(ax, pts):
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*np.asarray(pts, dtype=float).T, ax.get_proj())
+    return np.column_stack([x, y])
+
+
+def test_spatial_scene_drawing_puts_each_normal_on_its_contact():
+    from grasping import scenes
+    from grasping.plotting import draw_scene_3d
+
+    cube = scenes.cube_seven_fingers()
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    artists = {a.get_gid(): a for a in draw_scene_3d(cube, ax, normal_length=0.7)}
+    fig.canvas.draw()
+    for k, c in enumerate(cube.contacts):
+        seg = artists[f"normal-{k}"].get_segments()[0]        # the shaft, projected (either end first)
+        p, n = np.array(c.point), np.array(c.normal)
+        tail, head = _projected(ax, [p - 0.7 * n, p])
+        ends = sorted(map(tuple, np.round(seg, 9)))
+        assert np.allclose(ends, sorted(map(tuple, np.round([tail, head], 9))), atol=1e-8), k
+        assert artists[f"label-{k}"].get_text() == c.name
+    for lim in (ax.get_xlim(), ax.get_ylim(), ax.get_zlim()):   # the whole cube and every finger are in view
+        assert lim[0] < -1.0 and lim[1] > 1.0
+    plt.close(fig)
+
+
+def test_spatial_scene_drawing_shows_the_section_and_cones():
+    from grasping import scenes
+    from grasping.plotting import draw_scene_3d
+
+    s = scenes.three_contact_spatial_grasp(mu=0.5)
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    gids = [a.get_gid() for a in draw_scene_3d(s, ax, cones="inscribed")]
+    assert gids.count("section") == 1 and gids.count("cone") == 3 and gids.count("edge-3") == 3
+    assert "body-1" not in gids
+    plt.close(fig)
+
+
+def test_spatial_scene_drawing_refuses_what_it_cannot_draw():
+    from grasping import scenes
+    from grasping.plotting import draw_scene_3d
+
+    with pytest.raises(ValueError, match="not spatial"):
+        draw_scene_3d(scenes.figure_12_13())
+    with pytest.raises(ValueError, match="3-D Axes"):
+        draw_scene_3d(scenes.cube_seven_fingers(), plt.figure().add_subplot())
+    with pytest.raises(ValueError, match="cones"):
+        draw_scene_3d(scenes.cube_seven_fingers(), cones="pyramid")
+    with pytest.raises(ValueError, match="normal_length"):
+        draw_scene_3d(scenes.cube_seven_fingers(), normal_length=0)
+    plt.close("all")

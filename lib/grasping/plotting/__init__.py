@@ -8,11 +8,12 @@ from .cor import draw_cor, draw_cor_region, draw_region, draw_ring, draw_sign_re
 from .friction import draw_friction_cone_3d, draw_friction_cones
 from .mechanics import draw_assembly, plot_meter_stick
 from .scene import draw_scene
+from .scene3d import draw_scene_3d
 from .twists import draw_twist_cone, draw_twist_polygon
 from .wrenches import draw_force_lines, draw_moment_labels, draw_wrench
 
 __all__ = [
-    "draw_scene",
+    "draw_scene", "draw_scene_3d",
     "draw_twist_cone", "draw_twist_polygon",
     "draw_cor", "draw_cor_region", "draw_region", "draw_ring", "draw_sign_regions", "ring_geometry",
     "draw_wrench", "draw_force_lines", "draw_moment_labels",

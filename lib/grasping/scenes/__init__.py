@@ -4,7 +4,7 @@ Every scene function returns a plain-data :class:`Scene` whose ``geometry`` text
 dimensions we chose; ``figure`` names the figure it stands for.
 """
 
-from ._model import Body, Circle, Contact, Finger, Polygon, Scene, disk_finger, triangle_finger
+from ._model import Body, Box, Circle, Contact, Finger, Polygon, Scene, disk_finger, triangle_finger
 from .contacts import cone_plane_cases, contact_types, spatial_friction_cone, three_contact_spatial_grasp, two_friction_cones
 from .form_closure import cube_seven_fingers, disk_with_fingers, example_12_7, pinwheel_square, three_finger_triangle
 from .graphical import (
@@ -43,7 +43,7 @@ from .manipulation import (
 )
 
 __all__ = [
-    "Body", "Circle", "Contact", "Finger", "Polygon", "Scene", "disk_finger", "triangle_finger",
+    "Body", "Box", "Circle", "Contact", "Finger", "Polygon", "Scene", "disk_finger", "triangle_finger",
     # 12.1: kinematics, graphical methods, form closure
     "example_12_2", "example_12_3", "example_12_4", "contact_types", "figure_12_7", "figure_12_9", "figure_12_10",
     "figure_12_11", "example_12_5", "figure_12_13", "first_order_grasps", "example_12_7", "two_form_closure_grasps",

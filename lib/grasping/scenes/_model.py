@@ -9,7 +9,7 @@ import numpy as np
 
 from ..contact import contact_wrenches
 
-__all__ = ["Polygon", "Circle", "Body", "Finger", "Contact", "Scene", "triangle_finger", "disk_finger"]
+__all__ = ["Polygon", "Circle", "Box", "Body", "Finger", "Contact", "Scene", "triangle_finger", "disk_finger"]
 
 Point = tuple  # (x, y) or (x, y, z)
 
@@ -28,7 +28,15 @@ class Circle:
     radius: float
 
 
-Shape = Union[Polygon, Circle]
+@dataclass(frozen=True)
+class Box:
+    """An axis-aligned box of a spatial scene, by its centre and its three side lengths."""
+
+    center: Point
+    size: Point
+
+
+Shape = Union[Polygon, Circle, Box]
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int
-from ._model import Body, Circle, Contact, Polygon, Scene, disk_finger
+from ._model import Body, Box, Circle, Contact, Polygon, Scene, disk_finger
 
 __all__ = ["example_12_7", "pinwheel_square", "three_finger_triangle", "disk_with_fingers", "cube_seven_fingers"]
 
@@ -140,5 +140,6 @@ def cube_seven_fingers() -> Scene:
             + ", each along the inward normal of its face: two on the top face, one on the bottom, one on "
             "each of the four sides."
         ),
+        bodies=(Body(Box((0.0, 0.0, 0.0), (2.0, 2.0, 2.0)), name="cube"),),
         contacts=tuple(Contact(p, n, name=str(i + 1)) for i, (p, n) in enumerate(zip(points, normals))),
     )
