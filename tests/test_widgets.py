@@ -540,3 +540,34 @@ def test_cor_sketch_vertices_pin_down_the_regions_shape():
     g = grade_cor_sketch([{"point": [-1.0, -2.0], "sign": "+"}, {"point": [3.0, 4.0], "sign": "-"}],
                          s.points, s.normals, required="vertices")
     assert all(p["ok"] for p in g["points"]) and not g["passed"]      # right signs, but not the corners
+
+
+def test_closed_live_widgets_leave_no_figure_or_widget_behind():
+    """A long session makes many widgets: pyplot never holds their ipympl figures, and close()
+    frees the canvas, every control and the figure (no "more than 20 figures" warning)."""
+    import gc
+    import warnings
+    import weakref
+
+    import ipywidgets as W
+    import matplotlib.pyplot as plt
+
+    from grasping.widgets import CoRWidget, MomentLabelWidget
+
+    gc.collect()
+    before_widgets, before_figs = len(W.Widget.widgets), plt.get_fignums()
+    figures = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        for i in range(24):
+            w = (CoRWidget(scenes.example_12_5(), interactive=True, sketch=i % 4 == 1) if i % 2
+                 else MomentLabelWidget(scenes.figure_12_13(), interactive=True, sketch=i % 4 == 2))
+            assert type(w.picture).__name__ == "Canvas" and w.figure.canvas is w.picture  # ipympl's canvas
+            figures.append(weakref.ref(w.figure))
+            w.model.move_contact(0, w.model.points[0] + 0.1)   # the widget redraws on its canvas
+            w.close()
+            del w
+    gc.collect()
+    assert plt.get_fignums() == before_figs
+    assert len(W.Widget.widgets) == before_widgets
+    assert not [f for f in figures if f() is not None]

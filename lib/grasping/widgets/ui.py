@@ -80,11 +80,15 @@ class _Widget(W.VBox):
         if answer is not None:
             model.load_sketch(answer)
         if self.interactive:
-            import matplotlib.pyplot as plt
+            # ipympl's canvas and manager, made directly: pyplot never holds this figure, so it goes
+            # when the widget goes (no "more than 20 figures" warning in a long session), and the
+            # canvas is shown inside this widget, not by pyplot
+            from ipympl.backend_nbagg import Canvas, FigureManager
+            from matplotlib.figure import Figure
 
-            with plt.ioff():  # the canvas is shown inside this widget, not by pyplot
-                fig = plt.figure(figsize=figsize)
-            canvas = fig.canvas
+            fig = Figure(figsize=figsize)
+            canvas = Canvas(fig)
+            FigureManager(canvas, 0)
             canvas.header_visible = False
             canvas.footer_visible = False
             canvas.toolbar_visible = False
@@ -325,6 +329,29 @@ class _Widget(W.VBox):
         if self._reveal:
             self.readout.value = html.escape(self.model.describe(p), quote=False)
         self._redraw()
+
+    def close(self):
+        """Close the widget: stop following the model and close the picture and every control."""
+        self.view.close()
+        for child in self._controls():
+            child.close()
+        super().close()
+
+    def _controls(self):
+        """Every ipywidget this widget made (shown or not), with their layouts and styles."""
+        toolbar = getattr(getattr(self.figure.canvas, "manager", None), "toolbar", None)
+        todo = [self.picture, toolbar, self.layout, *self.children,
+                *(v for v in vars(self).values() if isinstance(v, W.Widget))]
+        seen, out = {id(self)}, []
+        while todo:
+            w = todo.pop()
+            if not isinstance(w, W.Widget) or id(w) in seen:
+                continue
+            seen.add(id(w))
+            out.append(w)
+            todo.extend(getattr(w, "children", ()))
+            todo.extend(getattr(w, name, None) for name in ("layout", "style"))
+        return out
 
     # ---- canvas events (ipympl)
     def _connect(self, canvas):
