@@ -571,3 +571,35 @@ def test_closed_live_widgets_leave_no_figure_or_widget_behind():
     assert plt.get_fignums() == before_figs
     assert len(W.Widget.widgets) == before_widgets
     assert not [f for f in figures if f() is not None]
+
+
+def test_cor_sketch_pad_places_translations_from_the_slider_or_a_click():
+    from grasping.widgets import CoRWidget
+
+    w = CoRWidget(scenes.example_12_5(), sketch=True, interactive=False)
+    start, end = w.model.translations[0]                  # a feasible translation, from the library
+    mid = 0.5 * (start + end)
+    d = np.array([np.cos(mid), np.sin(mid)])
+    mode = w.model.translation_mode(d)
+    w.sign.value, w.mode.value = "0", mode
+    w.direction.value = round(float(np.degrees(mid)))
+    w.place_button.click()
+    w._place(w.view.centre + 2.0 * np.array([-d[1], d[0]]), clicked=True)   # a click: toward that point
+    first, second = w.answer()
+    assert first["sign"] == second["sign"] == "0" and "point" not in first
+    assert np.degrees(np.arccos(np.clip(np.dot(first["direction"], d), -1, 1))) <= 0.5
+    assert np.allclose(second["direction"], [-d[1], d[0]], atol=1e-9)
+    # drawn as arrows along their directions, near the ring
+    arrows = [a for a in w.view.sketch_arrows.items if a.get_visible()]
+    assert len(arrows) == 2
+    for arrow, item in zip(arrows, (first, second)):
+        tail, head = (np.array(p) for p in arrow._posA_posB)
+        assert np.allclose((head - tail) / np.hypot(*(head - tail)), item["direction"], atol=1e-9)
+    assert "translation toward" in w.sketch_status.value
+    # the grader confirms the first (feasible, right mode) and not the second
+    graded = w.model.grade(required="signs")["points"]
+    assert graded[0]["ok"] and graded[0]["mode_ok"]
+    assert graded[1]["ok"] == (w.model.translation_mode(second["direction"]) is not None and mode == w.model.translation_mode(second["direction"]))
+    # stored and loaded again, as a notebook's answer cell does
+    again = CoRWidget(scenes.example_12_5(), sketch=True, interactive=False, answer=w.answer())
+    assert again.answer() == w.answer()

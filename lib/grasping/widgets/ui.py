@@ -181,7 +181,7 @@ class _Widget(W.VBox):
     def _label_controls(self):
         return []
 
-    def _place(self, point):
+    def _place(self, point, clicked: bool = False):
         raise NotImplementedError
 
     # ---- drawing
@@ -382,7 +382,7 @@ class _Widget(W.VBox):
             if k is not None:
                 self.model.remove_contact(k)
         elif tool == "place":
-            self._place(q)
+            self._place(q, clicked=True)
         elif tool == "erase":
             self.model.erase_near(q, 3 * self.view.PICK * self.view.size)
 
@@ -420,8 +420,10 @@ class CoRWidget(_Widget):
         Twists of moving partners (see :class:`~grasping.widgets.models.CoRModel`).
     window : (xmin, xmax, ymin, ymax), optional
     sketch : bool, optional
-        Sketch mode: the student places labelled CoRs ('+', '-', '±' and a contact mode);
-        :meth:`answer` returns them.
+        Sketch mode: the student places labelled CoRs ('+', '-', '±' and a contact mode)
+        and translations (the sign 'translation': the direction slider, or a click, whose
+        direction from the middle of the picture is the direction of motion), each drawn as
+        an arrow near the ring; :meth:`answer` returns them.
     reveal : bool, optional
         Show the library's region, ring, readouts and verdict (default: not in sketch mode).
     editable : bool, optional
@@ -463,9 +465,14 @@ class CoRWidget(_Widget):
             if points is None or normals is None:
                 raise ValueError("points and normals must be given when there is no scene")
             model = CoRModel(points, normals, other_twists=other_twists, body=body, window=window, speed=speed)
-        self.sign = W.ToggleButtons(options=[("+", "+"), ("\u2212", "-"), ("±", "±")], value="+",
-                                    style={"button_width": "40px"})
+        self.sign = W.ToggleButtons(options=[("+", "+"), ("\u2212", "-"), ("±", "±"), ("translation", "0")],
+                                    value="+", style={"button_width": "40px"})
+        self.sign.add_class("grasping-sign")
         self.mode = W.Text(description="mode", placeholder="e.g. SrBSr", layout=W.Layout(width="200px"))
+        # a translation is a CoR at infinity: its direction comes from this slider (or from a click:
+        # the direction from the middle of the picture to the clicked point)
+        self.direction = _slider("direction (°)", -180.0, 180.0, 1.0, 0.0, ".0f")
+        self.direction.add_class("grasping-direction")
         self.speed = _slider("|ω|", 0.1, 5.0, 0.05, model.speed)
         self.speed.observe(lambda c: None if self._syncing else self.model.set_speed(self.speed.value), "value")
         super().__init__(model, sketch=sketch, reveal=reveal, editable=editable, interactive=interactive,
@@ -475,9 +482,12 @@ class CoRWidget(_Widget):
         return [self.speed] if self.model.moving else []
 
     def _label_controls(self):
-        return [self.sign, self.mode]
+        return [self.sign, self.mode, self.direction]
 
-    def _place(self, point):
+    def _place(self, point, clicked: bool = False):
+        if self.sign.value == "0":
+            self._place_translation(point if clicked else None)
+            return
         # snapping to the library's cells would give the answer away, so a hidden sketch snaps to the lines
         q = self.model.snap(point, 0.5 * self.view.PICK * self.view.size, to="cells" if self._reveal else "lines")
         mode = self.mode.value.strip()
@@ -486,8 +496,25 @@ class CoRWidget(_Widget):
         except ValueError as err:
             self.sketch_status.value = f"<span style='color:#c0392b'>{html.escape(str(err), quote=False)}</span>"
 
+    def _place_translation(self, point=None):
+        """A translation along the direction slider, or toward ``point`` from the picture's middle."""
+        if point is not None:
+            d = np.asarray(point, dtype=float) - self.view.centre
+            if np.hypot(*d) <= 1e-9 * self.view.size:
+                return
+            self.direction.value = float(np.clip(np.degrees(np.arctan2(d[1], d[0])), -180.0, 180.0))
+        t = np.radians(self.direction.value)
+        try:
+            self.model.place_translation(np.round([np.cos(t), np.sin(t)], 12), self.mode.value.strip())
+        except ValueError as err:
+            self.sketch_status.value = f"<span style='color:#c0392b'>{html.escape(str(err), quote=False)}</span>"
+
     @staticmethod
     def _item_words(item):
+        if "direction" in item:
+            d = item["direction"]
+            s = f"translation toward {np.degrees(np.arctan2(d[1], d[0])):.0f}°"
+            return s + (f" {item['mode']}" if item["mode"] else "")
         where = item.get("point", item.get("direction"))
         s = f"{item['sign'].replace('-', chr(0x2212))} at ({where[0]:.2f}, {where[1]:.2f})"
         return s + (f" {item['mode']}" if item["mode"] else "")
@@ -596,7 +623,7 @@ class MomentLabelWidget(_Widget):
             return
         self.model.set_acceleration([self.accel_x.value * self._g, self.accel_y.value * self._g])
 
-    def _place(self, point):
+    def _place(self, point, clicked: bool = False):
         self.model.place(point, self.label.value)
 
     @staticmethod

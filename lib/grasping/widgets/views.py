@@ -167,6 +167,9 @@ class _View:
                              for s in ("+", "-", "±", "", "0")}
         self.sketch_text = _Pool(lambda: ax.text(0, 0, "", fontsize=9, ha="left", va="bottom", zorder=7.6,
                                                  fontweight="bold"))
+        self.sketch_arrows = _Pool(lambda: ax.add_patch(FancyArrowPatch(
+            (0, 0), (1, 0), arrowstyle="-|>", mutation_scale=16, color=SIGN_COLOURS["0"], lw=2.5, zorder=7.5,
+            shrinkA=0, shrinkB=0, gid="sketch-translation")))
         self.title = self.figure.text(0.5, 0.985, "", fontsize=9, ha="center", va="top")
         self._callback = model.observe(self._on_change)
         self.update()
@@ -259,16 +262,27 @@ class _View:
         self.probe_text.set_visible(self.reveal)
         self.probe_text.set_text(self.model.describe(self.probe) if self.reveal else "")
 
+    def translation_anchor(self, direction):
+        """Where a sketched translation along ``direction`` is drawn: an arrow along it near the ring."""
+        d = np.asarray(direction, dtype=float)
+        d = d / np.hypot(*d)
+        return self.centre + 0.72 * self.radius * d, self.centre + 0.94 * self.radius * d
+
     def update_sketch(self):
-        """Redraw the sketch's labelled items."""
-        items = [it for it in self.model.answer() if "point" in it]
+        """Redraw the sketch's labelled items: points as dots, translations as arrows near the ring."""
+        answer = self.model.answer()
+        items = [it for it in answer if "point" in it]
+        moves = [it for it in answer if "direction" in it]
         by = {s: [] for s in self.sketch_marks}
         for it in items:
             by[it.get("sign", it.get("label"))].append(it["point"])
         for s, mark in self.sketch_marks.items():
             P = np.array(by[s], dtype=float).reshape(-1, 2)
             mark.set_data(P[:, 0], P[:, 1])
-        for text, it in zip(self.sketch_text.take(len(items)), items):
+        for arrow, it in zip(self.sketch_arrows.take(len(moves)), moves):
+            arrow.set_positions(*self.translation_anchor(it["direction"]))
+        texts = self.sketch_text.take(len(items) + len(moves))
+        for text, it in zip(texts, items):
             sign = it.get("sign", it.get("label"))
             words = _shown(sign) if sign else "no label"
             if it.get("mode"):
@@ -276,6 +290,11 @@ class _View:
             text.set_position((it["point"][0] + 0.015 * self.size, it["point"][1] + 0.015 * self.size))
             text.set_text(words)
             text.set_color(SIGN_COLOURS[sign])
+        for text, it in zip(texts[len(items):], moves):
+            tail, _ = self.translation_anchor(it["direction"])
+            text.set_position((tail[0] + 0.015 * self.size, tail[1] + 0.015 * self.size))
+            text.set_text("translation" + (" " + it["mode"] if it.get("mode") else ""))
+            text.set_color(SIGN_COLOURS["0"])
         self._update_title()
 
     def _update_title(self):
