@@ -256,3 +256,71 @@ def test_spatial_scene_drawing_refuses_what_it_cannot_draw():
     with pytest.raises(ValueError, match="normal_length"):
         draw_scene_3d(scenes.cube_seven_fingers(), normal_length=0)
     plt.close("all")
+
+
+def _sides_by_pairs(U):
+    """Second method: (i, k) spans a side iff every other column lies on one side of span(U_i, U_k)."""
+    out = []
+    for i in range(U.shape[1]):
+        for k in range(i + 1, U.shape[1]):
+            n = np.cross(U[:, i], U[:, k])
+            if np.linalg.norm(n) < 1e-9:
+                continue
+            s = np.delete(n @ U, [i, k])
+            if np.all(s >= -1e-12) or np.all(s <= 1e-12):
+                out.append((i, k))
+    return out
+
+
+def test_wrench_cone_sides_from_qhull_match_the_pairwise_definition():
+    from grasping.plotting import wrench_cone_faces
+
+    rng = np.random.default_rng(12)
+    for _ in range(300):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        j = int(rng.integers(3, 8))
+        # generators within 70 degrees of an axis: a pointed cone, in general position
+        t1 = np.cross(axis, rng.normal(size=3))
+        t1 /= np.linalg.norm(t1)
+        t2 = np.cross(axis, t1)
+        ang, tilt = rng.uniform(0, 2 * np.pi, j), rng.uniform(0.1, np.radians(70), j)
+        U = (np.cos(tilt) * axis[:, None] + np.sin(tilt) * (np.cos(ang) * t1[:, None] + np.sin(ang) * t2[:, None]))
+        F = U * rng.uniform(0.2, 3.0, j)                 # lengths do not matter
+        assert wrench_cone_faces(F) == _sides_by_pairs(U)
+
+
+def test_wrench_cone_sides_of_flat_and_unpointed_cones():
+    from grasping.plotting import draw_wrench_cone, wrench_cone_faces
+
+    wedge = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 1.0], [0.2, 1.0, 1.0]])   # three columns in the plane m_z = 0
+    assert wrench_cone_faces(wedge) == [(0, 1)]          # the extreme columns; column 2 lies between
+    closure = np.column_stack([np.eye(3), -np.ones(3)])  # the whole space: no sides
+    assert wrench_cone_faces(closure) == []
+    assert wrench_cone_faces(np.column_stack([[1.0, 0, 0], [-1.0, 0, 0]])) == []   # a line
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    assert [a.get_gid() for a in draw_wrench_cone(closure, ax)] == [f"generator-{k}" for k in range(4)]
+    with pytest.raises(ValueError, match="3 rows"):
+        wrench_cone_faces(np.ones((6, 2)))
+    with pytest.raises(ValueError, match="3-D Axes"):
+        draw_wrench_cone(wedge, plt.figure().add_subplot())
+    plt.close("all")
+
+
+def test_table_of_exercise_12_21_is_drawn_as_one_body_of_five_boxes_with_its_weight():
+    from grasping import scenes
+    from grasping.plotting import draw_scene_3d
+
+    table = scenes.table_on_four_feet(mu=0.4)
+    assert table.points[:, 2].tolist() == [0.0] * 4 and all(c.body == 1 for c in table.contacts)
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    artists = {a.get_gid(): a for a in draw_scene_3d(table, ax, cones="inscribed", cone_height=0.35)}
+    fig.canvas.draw()
+    assert len(artists["body-1"].get_paths()) == 5 * 6           # top and four legs, six faces each
+    assert {"com-1", "weight-1"} <= set(artists)
+    assert ax.get_zlim()[1] >= 0.75 and ax.get_zlim()[0] < 0.0    # the top and the normals rising to the feet are in view
+    with pytest.raises(ValueError, match="mass"):
+        scenes.table_on_four_feet(mass=0)
+    plt.close(fig)

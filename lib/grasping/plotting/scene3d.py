@@ -35,7 +35,8 @@ def draw_scene_3d(scene: Scene, ax=None, *, normal_length: float = 0.6, labels: 
                   cones: str | None = None, cone_height: float = 0.5, section: bool = True):
     """Draw a spatial scene on 3-D axes and return the artists made.
 
-    Box bodies are drawn as translucent boxes; each contact as a point with an arrow of length
+    Bodies made of boxes are drawn translucent, with a dot at the centre of mass and, when
+    the body has a mass, an arrow down for its weight; each contact as a point with an arrow of length
     ``normal_length`` that ends at the point, along the inward normal (the direction a finger
     pushes); a planar section of the body given in ``extras['section']`` (coordinates in the
     plane z = 0, as Figure 12.23's plane S) as a translucent polygon. Frictional contacts can
@@ -62,13 +63,15 @@ def draw_scene_3d(scene: Scene, ax=None, *, normal_length: float = 0.6, labels: 
     Returns
     -------
     list of matplotlib artists
-        With gids ``'body-i'`` (bodies numbered from 1), ``'section'``, and per contact k
+        With gids ``'body-i'``, ``'com-i'`` and ``'weight-i'`` (bodies numbered from 1),
+        ``'section'``, and per contact k
         (from 0) ``'normal-k'``, ``'point-k'`` and ``'label-k'``, then the cones' artists.
 
     Raises
     ------
     ValueError
-        If ``scene`` is not a spatial Scene, a body is not a :class:`grasping.scenes.Box`,
+        If ``scene`` is not a spatial Scene, a body is not a :class:`grasping.scenes.Box` or a
+        tuple of them,
         ``ax`` is not 3-D, a length is not positive or ``cones`` is unknown.
 
     Examples
@@ -86,9 +89,10 @@ def draw_scene_3d(scene: Scene, ax=None, *, normal_length: float = 0.6, labels: 
         raise ValueError(f"scene {scene.name!r} is not spatial; draw_scene_3d draws scenes with 3-vector "
                          "contacts (draw planar scenes with draw_scene)")
     for i, body in enumerate(scene.bodies):
-        if not isinstance(body.shape, Box):
+        parts = body.shape if isinstance(body.shape, tuple) else (body.shape,)
+        if not parts or not all(isinstance(part, Box) for part in parts):
             raise ValueError(f"scene {scene.name!r}: body {i + 1} is a {type(body.shape).__name__}; "
-                             "draw_scene_3d draws scenes.Box bodies")
+                             "draw_scene_3d draws bodies made of scenes.Box")
     normal_length = as_scalar(normal_length, "normal_length", positive=True)
     cone_height = as_scalar(cone_height, "cone_height", positive=True)
     choice(cones, "cones", (None, "cone", "inscribed", "circumscribed"))
@@ -103,11 +107,22 @@ def draw_scene_3d(scene: Scene, ax=None, *, normal_length: float = 0.6, labels: 
     artists = []
     extent = [scene.points]
     for i, body in enumerate(scene.bodies):
-        faces = _box_faces(body.shape)
+        parts = body.shape if isinstance(body.shape, tuple) else (body.shape,)
+        faces = [face for part in parts for face in _box_faces(part)]
         art = ax.add_collection3d(Poly3DCollection(faces, facecolor=BODY, edgecolor=BODY_EDGE, alpha=0.15, lw=0.8))
-        (art or ax.collections[-1]).set_gid(f"body-{i + 1}")
-        artists.append(art or ax.collections[-1])
+        art = art or ax.collections[-1]
+        art.set_gid(f"body-{i + 1}")
+        artists.append(art)
         extent.append(np.vstack(faces))
+        if body.com is not None and len(body.com) == 3:
+            com = np.asarray(body.com, dtype=float)
+            dot = ax.scatter(*com, color="#1e8449", s=30, depthshade=False)
+            dot.set_gid(f"com-{i + 1}")
+            artists.append(dot)
+            if body.mass is not None:  # its weight, along -z
+                arrow = ax.quiver(*com, 0.0, 0.0, -normal_length, color="#1e8449", lw=1.8, arrow_length_ratio=0.25)
+                arrow.set_gid(f"weight-{i + 1}")
+                artists.append(arrow)
     if section and "section" in scene.extras:
         ring = np.asarray(scene.extras["section"], dtype=float)
         ring = np.column_stack([ring, np.zeros(len(ring))])

@@ -5,14 +5,15 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.patches import FancyArrowPatch
 
+from .. import tolerances
 from .._geometry import check_window, clip_line
-from .._validate import as_scalar
+from .._validate import as_scalar, as_wrench_matrix
 from ..friction import friction_cone_wrenches
 from ..moment_labels import MomentLabelRegions, wrench_arrow
 from ._common import NORMAL, axes, contact_indices, planar_contacts
 from .cor import draw_sign_regions
 
-__all__ = ["draw_wrench", "draw_force_lines", "draw_moment_labels"]
+__all__ = ["draw_wrench", "draw_force_lines", "draw_moment_labels", "draw_wrench_cone", "wrench_cone_faces"]
 
 _LINE_COLOUR = "0.35"
 
@@ -217,4 +218,143 @@ def draw_moment_labels(regions: MomentLabelRegions, ax=None, *, lines: bool = Tr
                 artists += draw_wrench(w, ax, line=True, window=regions.window)
             except ValueError:
                 continue  # a pure moment has no line of force to draw
+    return artists
+
+
+def wrench_cone_faces(F) -> list[tuple[int, int]]:
+    """The sides of the planar wrench cone pos(F), each as the pair of columns that span it.
+
+    For a pointed cone whose columns span the wrench space, the sides are the facets of the
+    convex hull (qhull) of the origin and the unit columns that pass through the origin. For a
+    flat cone (columns in one plane) they are the two extreme columns, found by a 2-D hull in
+    that plane. A cone that contains a line (a half-space, a wedge with a line, the whole
+    space) has no such sides, and this returns [].
+
+    Parameters
+    ----------
+    F : array_like, shape (3, j)
+        Planar wrenches (m_z, f_x, f_y) as columns (zero columns are ignored).
+
+    Returns
+    -------
+    list of (i, k)
+        Column indices of F, i < k.
+
+    Examples
+    --------
+    >>> wrench_cone_faces([[0, 0, 1], [1, 0, 0], [0, 1, 0]])     # the positive octant
+    [(0, 1), (0, 2), (1, 2)]
+    """
+    from scipy.spatial import ConvexHull, QhullError
+
+    F = as_wrench_matrix(F, "F")
+    if F.shape[0] != 3:
+        raise ValueError(f"F must hold planar wrenches (3 rows), got {F.shape[0]} rows")
+    norms = np.linalg.norm(F, axis=0)
+    keep = np.flatnonzero(norms > tolerances.ZERO * max(1.0, float(norms.max(initial=0.0))))
+    if keep.size == 0:
+        return []
+    U = F[:, keep] / norms[keep]
+    rank = np.linalg.matrix_rank(U, tol=1e-9)
+    if rank == 1:
+        return []  # one ray (or a line): no sides
+    if rank == 2:  # flat: work in the plane's own coordinates
+        basis = np.linalg.svd(U)[0][:, :2]
+        pts = np.vstack([np.zeros(2), (basis.T @ U).T])
+    else:
+        pts = np.vstack([np.zeros(3), U.T])
+    try:
+        hull = ConvexHull(pts)
+    except QhullError:
+        return []
+    if 0 not in hull.vertices:
+        return []  # the origin is inside the hull or on a face: the cone contains a line
+    if rank == 2:
+        ends = sorted({int(v) for s in hull.simplices if 0 in s for v in s if v != 0})
+        return [(int(keep[ends[0] - 1]), int(keep[ends[1] - 1]))] if len(ends) == 2 else []
+    faces = set()
+    for simplex, eq in zip(hull.simplices, hull.equations):
+        if 0 in simplex:
+            # columns on this side of the cone: every generator on the facet's plane
+            on = np.flatnonzero(np.abs(eq[:3] @ U) <= 1e-9)
+            # its two extreme generators span the side
+            if on.size >= 2:
+                d = U[:, on]
+                ref = d[:, 0]
+                perp = np.cross(eq[:3], ref)
+                ang = np.arctan2(perp @ d, ref @ d)
+                faces.add(tuple(sorted((int(keep[on[np.argmin(ang)]]), int(keep[on[np.argmax(ang)]])))))
+    return sorted(faces)
+
+
+def draw_wrench_cone(F, ax=None, *, color=NORMAL, label: str | None = None, alpha: float = 0.25):
+    """Draw the cone of planar wrenches pos(F) in (m_z, f_x, f_y) axes, cut at unit length.
+
+    Each column is drawn as a unit line from the origin; each side of the cone (see
+    :func:`wrench_cone_faces`) as a translucent triangle between the origin and its two
+    spanning columns. A flat cone shows one triangle: a wedge (Figure 12.19(b)).
+
+    Parameters
+    ----------
+    F : array_like, shape (3, j)
+        Planar wrenches as columns.
+    ax : matplotlib 3-D Axes, optional
+        Where to draw; a new 3-D figure when omitted.
+    color : colour, optional
+    label : str, optional
+        Legend label of the first generator line.
+    alpha : float, optional
+        Opacity of the sides.
+
+    Returns
+    -------
+    list of matplotlib artists
+        The sides (gid ``'face'``, absent when the cone has none) and one line per non-zero
+        column (gid ``'generator-k'``, k the column).
+
+    Raises
+    ------
+    ValueError
+        If F is not a finite 3 x j matrix or ``ax`` is not 3-D.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> [a.get_gid() for a in draw_wrench_cone([[0, 0], [1, 0], [0, 1]])]
+    ['face', 'generator-0', 'generator-1']
+    """
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    faces = wrench_cone_faces(F)
+    F = as_wrench_matrix(F, "F")
+    alpha = as_scalar(alpha, "alpha", minimum=0.0)
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        ax = plt.figure(figsize=(5, 4.5)).add_subplot(projection="3d")
+    elif getattr(ax, "name", "") != "3d":
+        raise ValueError("ax must be a 3-D Axes (projection='3d')")
+    norms = np.linalg.norm(F, axis=0)
+    artists = []
+    if faces:
+        tris = [[np.zeros(3), F[:, i] / norms[i], F[:, k] / norms[k]] for i, k in faces]
+        art = ax.add_collection3d(Poly3DCollection(tris, facecolor=color, edgecolor=color, alpha=alpha))
+        art = art or ax.collections[-1]
+        art.set_gid("face")
+        artists.append(art)
+    first = True
+    for k in range(F.shape[1]):
+        if norms[k] <= tolerances.ZERO:
+            continue
+        u = F[:, k] / norms[k]
+        (line,) = ax.plot(*np.column_stack([np.zeros(3), u]), color=color, lw=2, label=label if first else None)
+        line.set_gid(f"generator-{k}")
+        artists.append(line)
+        first = False
+    ax.set_xlabel("$m_z$")
+    ax.set_ylabel("$f_x$")
+    ax.set_zlabel("$f_y$")
+    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+        setter(-1, 1)
     return artists

@@ -40,6 +40,7 @@ from .manipulation import (
     polygon_mass_properties,
     pushed_box,
     rod_on_support,
+    table_on_four_feet,
 )
 
 __all__ = [
@@ -56,4 +57,5 @@ __all__ = [
     # exercises
     "triangle_five_fingers", "square_five_contacts", "disk_three_contacts", "l_shape_two_contacts",
     "square_three_contacts", "grasp_abc", "rod_on_support", "pushed_box", "leaning_bodies",
+    "table_on_four_feet",
 ]

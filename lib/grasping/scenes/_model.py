@@ -36,7 +36,7 @@ class Box:
     size: Point
 
 
-Shape = Union[Polygon, Circle, Box]
+Shape = Union[Polygon, Circle, Box, tuple]  # a spatial body may be a tuple of Boxes
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_scalar
-from ._model import Body, Circle, Contact, Finger, Polygon, Scene, disk_finger
+from ._model import Body, Box, Circle, Contact, Finger, Polygon, Scene, disk_finger
 
 __all__ = [
     "polygon_mass_properties",
@@ -17,6 +17,7 @@ __all__ = [
     "rod_on_support",
     "pushed_box",
     "leaning_bodies",
+    "table_on_four_feet",
 ]
 
 
@@ -441,4 +442,64 @@ def leaning_bodies(x_lean: float = 1.0, y_lean: float = 2.0, x_right: float = 2.
             Contact((x_lean, 0.0), up, mu, "3", body=2, other=0),
             Contact((x_right, 0.0), up, mu, "4", body=2, other=0),
         ),
+    )
+
+
+# --- Exercise 12.21 ----------------------------------------------------------------------------
+
+def table_on_four_feet(mu: float = 0.4, mass: float = 20.0, com=(0.1, -0.05, 0.75)) -> Scene:
+    """Exercise 12.21 (no figure in the book): a table standing on four feet with friction.
+
+    Our geometry: a 1.3 x 0.9 table top (0.05 thick, its upper face 0.75 above the floor
+    z = 0) on four legs whose feet
+    touch the floor at (+-0.6, +-0.4, 0); each foot is a point contact with normal +z (into the
+    table) and friction coefficient ``mu``. The table is one body, drawn as five boxes (top
+    and legs), with its mass and centre of mass.
+
+    Parameters
+    ----------
+    mu : float, optional
+        Friction coefficient at every foot (>= 0).
+    mass : float, optional
+        The table's mass (> 0).
+    com : array_like, shape (3,), optional
+        Its centre of mass.
+
+    Returns
+    -------
+    Scene
+        Spatial; one body (a tuple of :class:`Box`), four contacts named 1 to 4.
+
+    Raises
+    ------
+    ValueError
+        If ``mu`` is negative, ``mass`` not positive or ``com`` not a finite 3-vector.
+
+    Examples
+    --------
+    >>> s = table_on_four_feet()
+    >>> s.points.tolist()[0], s.bodies[0].mass, len(s.bodies[0].shape)
+    ([0.6, 0.4, 0.0], 20.0, 5)
+    """
+    from .._validate import as_vector
+
+    mu = as_scalar(mu, "mu", minimum=0.0)
+    mass = as_scalar(mass, "mass", positive=True)
+    com = tuple(float(v) for v in as_vector(com, "com", sizes=(3,)))
+    feet = [(0.6, 0.4, 0.0), (-0.6, 0.4, 0.0), (-0.6, -0.4, 0.0), (0.6, -0.4, 0.0)]
+    top = Box((0.0, 0.0, 0.725), (1.3, 0.9, 0.05))
+    legs = tuple(Box((x, y, 0.35), (0.05, 0.05, 0.7)) for x, y, _ in feet)
+    return Scene(
+        name="table_on_four_feet",
+        title="A table on four feet",
+        figure="Exercise 12.21",
+        geometry=(
+            "Spatial. A 1.3 x 0.9 table top (0.05 thick, its upper face at height 0.75) on four legs; "
+            "the feet touch the floor z = 0 at "
+            + ", ".join(str(f) for f in feet)
+            + f", each a point contact with normal (0, 0, 1) into the table and mu = {mu:g}. "
+            f"Mass {mass:g}, centre of mass {com}; gravity acts along -z."
+        ),
+        bodies=(Body((top,) + legs, name="table", mass=mass, com=com),),
+        contacts=tuple(Contact(f, (0.0, 0.0, 1.0), mu=mu, name=str(i + 1)) for i, f in enumerate(feet)),
     )
