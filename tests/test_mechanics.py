@@ -375,7 +375,8 @@ def test_pushed_box_scene_slides_and_its_steeper_cone_tips():
     scene = scenes.pushed_box()
     e = scene.extras
     assert set(pushed_box_outcomes(e["width"], e["height"], e["push_height"], e["mu"])) == {"slide"}
-    assert set(pushed_box_outcomes(e["width"], e["height"], e["push_height"], e["mu_tip"])) == {"tip"}
+    mu_tip = 1.5 * e["width"] / (2 * e["push_height"])   # by hand: tipping once mu * push_height > width / 2
+    assert set(pushed_box_outcomes(e["width"], e["height"], e["push_height"], mu_tip)) == {"tip"}
 
 
 # --- Example 12.10 through the general quasistatic case analysis ------------------------------------

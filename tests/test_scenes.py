@@ -682,7 +682,6 @@ def test_figure_12_33_threshold_formula_for_other_dimensions(c, h):
     expected = (1 - 2 * c) / h
     mu_star = threshold(lambda mu: fc(gs.square_three_contacts(mu, c=c, h=h)), expected / 2, expected * 2)
     assert mu_star == pytest.approx(expected, abs=BOUNDARY)
-    assert gs.square_three_contacts(1.0, c=c, h=h).extras["mu_threshold"] == pytest.approx(expected)
 
 
 def test_figure_12_33_never_closes_with_c_past_the_middle():
@@ -705,7 +704,6 @@ def test_exercise_12_19b_the_half_angle_beta_must_exceed_atan_two_thirds():
     assert not fc(gs.grasp_abc("b", beta=beta_star - 0.01)) and fc(gs.grasp_abc("b", beta=beta_star + 0.01))
     found = threshold(lambda b: fc(gs.grasp_abc("b", beta=b)), 10.0, 60.0)
     assert np.radians(found) == pytest.approx(np.radians(beta_star), abs=BOUNDARY)
-    assert gs.grasp_abc("b").extras["beta_threshold"] == pytest.approx(beta_star)
 
 
 # --- Figures 12.23 and 12.24: three spatial contacts, and cones meeting a plane -------------------------

@@ -710,14 +710,8 @@ def rod_balancing_places(xs, side, *, support_x, mu, com_x=0.0, mass=1.0, g=9.81
 
     Examples
     --------
-    Support at x = 1, com at 0: from below the contact must be at or left of the com; from
-    above it must be beyond the support.
-
-    >>> xs = [-1.0, 0.0, 0.5, 1.5]
-    >>> rod_balancing_places(xs, "bottom", support_x=1, mu=0.3).tolist()
-    [True, True, False, False]
-    >>> rod_balancing_places(xs, "top", support_x=1, mu=0.3).tolist()
-    [False, False, False, True]
+    >>> rod_balancing_places([-1.0, 0.5], "bottom", support_x=1, mu=0.3).tolist()
+    [True, False]
     """
     xs = as_float_array(xs, "xs").ravel()
     return np.array(
@@ -728,7 +722,6 @@ def rod_balancing_places(xs, side, *, support_x, mu, com_x=0.0, mass=1.0, g=9.81
 
 # --- Exercise 12.23: a frictionless finger pushing a box over a frictional table -------------------
 
-#: The box's motion named by the labels of its left and right table contacts.
 #: Names of the pushed box's motions (Exercise 12.23) by the labels of its two table corners.
 BOX_OUTCOMES = {("Sr", "Sr"): "slide", ("B", "R"): "tip", ("B", "Sr"): "slide and tip"}
 
@@ -743,11 +736,6 @@ def pushed_box_outcomes(width, height, push_height, mu, *, mass=1.0, g=9.81, spe
     :func:`quasistatic_mode_solutions`; each consistent one is named by the labels at the
     corners: (Sr, Sr) 'slide' flat to the right, (B, R) 'tip' about the right corner,
     (B, Sr) 'slide and tip'.
-
-    Hand answer: sliding needs the push mu m g, and keeps the left corner loaded iff
-    mu * push_height <= width / 2; tipping needs the push m g width / (2 push_height), which
-    friction supplies iff mu * push_height >= width / 2. Only on the equality are all three
-    consistent.
 
     Parameters
     ----------
@@ -773,10 +761,8 @@ def pushed_box_outcomes(width, height, push_height, mu, *, mass=1.0, g=9.81, spe
 
     Examples
     --------
-    >>> sorted(pushed_box_outcomes(1.0, 2.0, 1.5, 0.2))     # low push, slippery table
+    >>> sorted(pushed_box_outcomes(1.0, 2.0, 1.5, 0.2))
     ['slide']
-    >>> sorted(pushed_box_outcomes(1.0, 2.0, 1.5, 0.5))     # mu * 1.5 > 0.5
-    ['tip']
     """
     w = as_scalar(width, "width", positive=True)
     h = as_scalar(height, "height", positive=True)

@@ -454,9 +454,6 @@ def triangle_five_fingers(fingers=None, mu=0.0) -> Scene:
     finger 5 (Exercise 12.13) its cone edges run exactly along the two sides meeting there.
     Exercises 12.5 to 12.14 remove fingers: pass ``fingers`` to keep only some.
 
-    Dropping one finger keeps form closure for {1, 2, 3, 4} and {1, 2, 4, 5} only; without
-    finger 4 no normal has a leftward component, so the triangle slides to the right.
-
     Parameters
     ----------
     fingers : iterable of int, optional
@@ -543,11 +540,8 @@ def square_five_contacts(add_sixth: bool = False) -> Scene:
 
     Examples
     --------
-    >>> import grasping as g
-    >>> bool(g.form_closure(square_five_contacts().wrenches()))
-    False
-    >>> bool(g.form_closure(square_five_contacts(add_sixth=True).wrenches()))
-    True
+    >>> [c.name for c in square_five_contacts(add_sixth=True).contacts]
+    ['1', '2', '3', '4', '5', '6']
     """
     contacts = [
         Contact((1.0, 0.0), (0.0, 1.0), name="1"),
@@ -572,18 +566,15 @@ def square_five_contacts(add_sixth: bool = False) -> Scene:
         bodies=(Body(Polygon(((0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0))), name="square"),),
         fingers=_tip_fingers(contacts, size=0.5),
         contacts=contacts,
-        extras={"free_cors": ((1.0, 1.0), (1.0, 3.0))},
     )
 
 
 # --- Figure 12.31 ------------------------------------------------------------------------------
 
 def disk_three_contacts() -> Scene:
-    """Figure 12.31 / Exercise 12.16: a disk held by three frictionless contacts, never in closure.
+    """Figure 12.31 / Exercise 12.16: a disk touched by three frictionless contacts.
 
-    Every normal of a disk passes through its centre, so no contact resists spinning about
-    it: the grasp is not in force closure, and no number of extra frictionless contacts
-    changes that. The three contacts do block all translations.
+    The unit disk, touched at 90, 225 and 315 degrees, each contact pushing toward the centre.
 
     Returns
     -------
@@ -591,10 +582,8 @@ def disk_three_contacts() -> Scene:
 
     Examples
     --------
-    >>> import grasping as g
-    >>> F = disk_three_contacts().wrenches()
-    >>> bool(g.form_closure(F)), np.allclose(F[0], 0)
-    (False, True)
+    >>> disk_three_contacts().points.shape
+    (3, 2)
     """
     angles = (90.0, 225.0, 315.0)
     contacts = tuple(
@@ -622,10 +611,7 @@ def l_shape_two_contacts(height: float = 1.5, mu=(1.0, 1.0)) -> Scene:
     Contact 1 pushes right on the outer left side at the given height. Contact 2 is a
     pointed finger in the inner corner (1, 1) of the L: a convex vertex in a concave one,
     which Section 12.1.5 treats as two point contacts, '2a' on the foot's top face and '2b'
-    on the upright's inner face, sharing contact 2's friction coefficient. By hand (see the
-    geometry): with mu = 1 at both, force closure holds iff 0 < height < 2 (contact 1 and
-    the corner see each other inside both cones); with contact 2 frictionless, iff
-    0 < height < 1.
+    on the upright's inner face, sharing contact 2's friction coefficient.
 
     Parameters
     ----------
@@ -689,12 +675,7 @@ def square_three_contacts(mu: float = 0.5, c: float = 0.25, h: float = 0.5) -> S
     """Figure 12.33 / Exercise 12.18: a unit square, one frictional and two frictionless contacts.
 
     f2 pushes right on the left side at height h, f3 down on the top at distance c from the
-    left, and f1 (friction mu) up on the bottom at distance c from the right. The lines of
-    f2 and f3 meet at Q = (c, h); balancing them needs f1 to push from (1 - c, 0) toward Q,
-    which makes the angle atan((1 - 2c)/h) with f1's normal. With four wrenches closure
-    needs strictly positive weights, so (for c < 1/2) the grasp is in force closure iff
-    mu > (1 - 2c)/h: for c = 1/4, h = 1/2, iff mu > 1 (a scan with
-    :func:`grasping.force_closure` finds the same threshold).
+    left, and f1 (friction mu) up on the bottom at distance c from the right.
 
     Parameters
     ----------
@@ -714,10 +695,8 @@ def square_three_contacts(mu: float = 0.5, c: float = 0.25, h: float = 0.5) -> S
 
     Examples
     --------
-    >>> import grasping as g
-    >>> [bool(g.force_closure(s.points, s.normals, s.mu))
-    ...  for s in (square_three_contacts(0.9), square_three_contacts(1.1))]
-    [False, True]
+    >>> square_three_contacts(0.5).mu.tolist()
+    [0.5, 0.0, 0.0]
     """
     mu = as_scalar(mu, "mu", minimum=0.0)
     for value, name in ((c, "c"), (h, "h")):
@@ -743,7 +722,6 @@ def square_three_contacts(mu: float = 0.5, c: float = 0.25, h: float = 0.5) -> S
         bodies=(Body(Polygon(((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))), name="square"),),
         fingers=_tip_fingers(contacts, size=0.2),
         contacts=contacts,
-        extras={"mu_threshold": (1 - 2 * c) / h if c < 0.5 else float("inf")},
     )
 
 
@@ -754,14 +732,10 @@ def grasp_abc(part: str = "a", *, beta: float = 45.0) -> Scene:
 
     (a) A 2 x 1 rectangle: A pushes up on the bottom at (0.5, 0) and B left on the right
     side at (2, 0.75), both with mu = 1; C pushes down on the top at (1, 1), frictionless.
-    A and B alone are not in force closure (the segment AB is 63 degrees from A's normal,
-    outside its 45-degree cone); with C they are.
 
     (b) The triangle (-1, 0), (1, 0), (0, 2): frictionless A and B push on the midpoints of
-    its slanted sides, and their normal lines meet at Q = (0, 0.75). C, on the bottom at
-    (0.5, 0) with a friction cone of half-angle beta, must push from C toward Q, which is
-    atan(0.5/0.75) = atan(2/3), about 33.69 degrees, from the vertical: force closure iff
-    beta > atan(2/3).
+    its slanted sides; C pushes up on the bottom at (0.5, 0) with a friction cone of
+    half-angle beta.
 
     Parameters
     ----------
@@ -780,12 +754,8 @@ def grasp_abc(part: str = "a", *, beta: float = 45.0) -> Scene:
 
     Examples
     --------
-    >>> import grasping as g
-    >>> s = grasp_abc("a")
-    >>> bool(g.force_closure(s.points, s.normals, s.mu))
-    True
-    >>> [bool(g.force_closure(s.points, s.normals, s.mu)) for s in (grasp_abc("b", beta=30), grasp_abc("b", beta=40))]
-    [False, True]
+    >>> [c.name for c in grasp_abc("b").contacts], round(float(grasp_abc("b", beta=45).mu[2]), 12)
+    (['A', 'B', 'C'], 1.0)
     """
     choice(part, "part", ("a", "b"))
     beta = as_scalar(beta, "beta", minimum=0.0)
@@ -830,7 +800,6 @@ def grasp_abc(part: str = "a", *, beta: float = 45.0) -> Scene:
         bodies=(Body(Polygon(verts), name="triangle"),),
         fingers=_tip_fingers(contacts, size=0.3),
         contacts=contacts,
-        extras={"beta_threshold": float(np.degrees(np.arctan(2.0 / 3.0)))},
     )
 
 

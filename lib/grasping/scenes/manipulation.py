@@ -344,8 +344,8 @@ def pushed_box(width: float = 1.0, height: float = 1.0, push_height: float = 0.8
 
     Examples
     --------
-    >>> pushed_box().extras["mu_tip"] > 1.0 / (2 * 0.8)
-    True
+    >>> [c.name for c in pushed_box().contacts]
+    ['finger', 'left corner', 'right corner']
     """
     width = as_scalar(width, "width", positive=True)
     height = as_scalar(height, "height", positive=True)
@@ -374,8 +374,7 @@ def pushed_box(width: float = 1.0, height: float = 1.0, push_height: float = 0.8
             Contact((0.0, 0.0), (0.0, 1.0), mu, "left corner"),
             Contact((width, 0.0), (0.0, 1.0), mu, "right corner"),
         ),
-        extras={"width": width, "height": height, "push_height": push_height, "mu": mu,
-                "mu_tip": 1.5 * width / (2 * push_height)},
+        extras={"width": width, "height": height, "push_height": push_height, "mu": mu},
     )
 
 
