@@ -324,3 +324,45 @@ def test_table_of_exercise_12_21_is_drawn_as_one_body_of_five_boxes_with_its_wei
     with pytest.raises(ValueError, match="mass"):
         scenes.table_on_four_feet(mass=0)
     plt.close(fig)
+
+
+def test_wrench_set_ball_from_qhull_matches_the_support_function():
+    from grasping.plotting import draw_wrench_set
+    from grasping import scenes
+
+    rng = np.random.default_rng(17)
+    fig, ax = plt.subplots()
+    for _ in range(300):
+        j = int(rng.integers(1, 7))
+        W = rng.normal(size=(2, j))
+        f_max = float(rng.uniform(0.5, 2.0))
+        # second method: CF's edges are normal to the w_i, at distance h(u) = f_max sum max(0, u . w_i)
+        U = np.column_stack([W[1], -W[0]]) / np.linalg.norm(W, axis=0)[:, None]
+        U = np.vstack([U, -U])
+        expected = float(np.min(f_max * np.maximum(U @ W, 0).sum(axis=1)))
+        _, d = draw_wrench_set(W, ax, f_max=f_max, labels=False)
+        assert d == pytest.approx(expected, abs=1e-9)
+        ax.clear()
+    for part in "ab":                              # Figure 12.17, against the scene's hand-derived radii
+        s = scenes.wrench_polygons(part)
+        artists, d = draw_wrench_set(np.asarray(s.extras["wrenches"]).T, ax)
+        assert d == pytest.approx(s.extras["inscribed_radius"], abs=1e-12)
+        assert "ball" in [a.get_gid() for a in artists]
+    with pytest.raises(ValueError, match="2 x j"):
+        draw_wrench_set(np.ones((3, 2)))
+    plt.close("all")
+
+
+def test_scene_weights_point_down_from_each_centre_of_mass():
+    from grasping import scenes
+
+    arch = scenes.arch()
+    fig, ax = plt.subplots()
+    weights = [a for a in draw_scene(arch, ax, weight=0.5) if (a.get_gid() or "").startswith("weight-")]
+    assert [a.get_gid() for a in weights] == ["weight-1", "weight-2", "weight-3"]
+    for a, body in zip(weights, arch.bodies):
+        assert np.allclose(a.xy, np.subtract(body.com, (0, 0.5))) and np.allclose(a.xyann, body.com)
+    assert not [a for a in draw_scene(arch, ax) if (a.get_gid() or "").startswith("weight-")]   # only when asked
+    with pytest.raises(ValueError, match="weight"):
+        draw_scene(arch, ax, weight=-1)
+    plt.close(fig)

@@ -13,7 +13,8 @@ from ..moment_labels import MomentLabelRegions, wrench_arrow
 from ._common import NORMAL, axes, contact_indices, planar_contacts
 from .cor import draw_sign_regions
 
-__all__ = ["draw_wrench", "draw_force_lines", "draw_moment_labels", "draw_wrench_cone", "wrench_cone_faces"]
+__all__ = ["draw_wrench", "draw_force_lines", "draw_moment_labels", "draw_wrench_cone", "wrench_cone_faces",
+           "draw_wrench_set"]
 
 _LINE_COLOUR = "0.35"
 
@@ -358,3 +359,82 @@ def draw_wrench_cone(F, ax=None, *, color=NORMAL, label: str | None = None, alph
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1, 1)
     return artists
+
+
+def draw_wrench_set(W, ax=None, *, f_max: float = 1.0, ball: bool = True, labels: bool = True):
+    """Draw the set CF of Section 12.1.7.3 in a two-dimensional wrench space (Figure 12.17).
+
+    CF = {sum_i f_i w_i : 0 <= f_i <= f_max} is the polygon (a zonotope) whose corners are
+    the sums over subsets of the w_i; it is the convex hull (qhull) of those 2^j sums. Drawn:
+    the polygon, each w_i as an arrow from the origin, and the largest disk about the origin
+    inside CF, whose radius d (the grasp metric) is the distance from the origin to the
+    nearest edge line (0 when the origin is not inside).
+
+    Parameters
+    ----------
+    W : array_like, shape (2, j)
+        The wrenches as columns (1 <= j <= 12).
+    ax : matplotlib Axes, optional
+    f_max : float, optional
+        The largest contact force (> 0).
+    ball : bool, optional
+        Draw the inscribed disk (dashed).
+    labels : bool, optional
+        Write w_1, w_2, ... beside the arrows.
+
+    Returns
+    -------
+    (artists, d)
+        The artists (gids ``'set'``, ``'wrench-i'``, ``'ball'``) and the radius d.
+
+    Raises
+    ------
+    ValueError
+        If W is not a finite 2 x j matrix with 1 <= j <= 12, or ``f_max`` is not positive.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> artists, d = draw_wrench_set([[1, 0, -1], [0, 1, -1]])
+    >>> round(d, 4), [a.get_gid() for a in artists][:2]
+    (0.7071, ['set', 'wrench-0'])
+    """
+    from matplotlib.patches import Circle as CirclePatch
+    from scipy.spatial import ConvexHull, QhullError
+
+    from .._validate import as_float_array
+
+    W = as_float_array(W, "W")
+    if W.ndim != 2 or W.shape[0] != 2 or not 1 <= W.shape[1] <= 12:
+        raise ValueError(f"W must be a 2 x j matrix of wrenches as columns, 1 <= j <= 12; got shape {W.shape}")
+    f_max = as_scalar(f_max, "f_max", positive=True)
+    j = W.shape[1]
+    choose = (np.arange(2 ** j)[:, None] >> np.arange(j)) & 1          # every subset of the wrenches
+    corners = f_max * choose @ W.T
+    ax = axes(ax)
+    artists = []
+    try:
+        hull = ConvexHull(corners)
+        loop = corners[np.append(hull.vertices, hull.vertices[0])]
+        d = max(0.0, float(np.min(-hull.equations[:, -1])))
+    except QhullError:  # a flat set: a segment with no inside
+        order = np.lexsort(corners.T[::-1])
+        loop, d = corners[[order[0], order[-1]]], 0.0
+    (poly,) = ax.fill(loop[:, 0], loop[:, 1], facecolor="#cfd8e3", edgecolor="#34495e", label="CF")
+    poly.set_gid("set")
+    artists.append(poly)
+    for i, w in enumerate(W.T):
+        arrow = ax.annotate("", xy=f_max * w, xytext=(0, 0),
+                            arrowprops=dict(arrowstyle="-|>", color=NORMAL, lw=1.5))
+        arrow.set_gid(f"wrench-{i}")
+        artists.append(arrow)
+        if labels:
+            artists.append(ax.text(*(1.12 * f_max * w), f"$w_{i + 1}$", ha="center", va="center"))
+    if ball and d > 0:
+        disk = ax.add_patch(CirclePatch((0, 0), d, fill=False, ls="--", color="#7d3c98", label=f"d = {d:.4f}"))
+        disk.set_gid("ball")
+        artists.append(disk)
+    artists.append(ax.plot(0, 0, "k+")[0])
+    ax.margins(0.12)
+    return artists, d
