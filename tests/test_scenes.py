@@ -764,3 +764,16 @@ def test_figure_12_23_agrees_with_the_three_contacts_module():
     for tilt, expected in ((10, True), ((10, 10, 40), False)):
         s = cs.three_contact_spatial_grasp(0.5, tilt=tilt)
         assert bool(three.three_contact_force_closure(s.points, s.normals, s.mu)) is expected
+
+
+@pytest.mark.parametrize("make", ["triangle_finger", "disk_finger"])
+def test_fingers_refuse_bad_geometry_by_name(make):
+    from grasping import scenes
+
+    f = getattr(scenes, make)
+    with pytest.raises(ValueError, match="normal"):
+        f((0.0, 0.0), (0.0, 0.0))
+    with pytest.raises(ValueError, match="point"):
+        f((0.0, float("nan")), (0.0, 1.0))
+    with pytest.raises(ValueError, match="size|radius"):
+        f((0.0, 0.0), (0.0, 1.0), -1.0)

@@ -159,6 +159,15 @@ class AssemblyResult:
         forces in the cones balance gravity: the contacts cannot stop this motion.
     reason : str
         '' when it stands, else one sentence.
+
+    Examples
+    --------
+    A block standing on two ground contacts: the forces found hold it up.
+
+    >>> ground = [(1, 0, (0, 0), (0, 1), 0.5), (1, 0, (2, 0), (0, 1), 0.5)]
+    >>> r = assembly_stands([(1.0, (0.5, 1.0))], ground, g=10.0)
+    >>> r.stands, np.round(r.forces, 9).tolist()
+    (True, [[0.0, 7.5], [0.0, 2.5]])
     """
 
     stands: bool
@@ -291,6 +300,14 @@ class TrajectoryResult:
         The sampled times.
     holds : ndarray of bool
         For each sampled time, whether the assembly holds there.
+
+    Examples
+    --------
+    >>> box = [(1.0, (0.0, 0.5))]
+    >>> feet = [(1, 0, (-0.5, 0), (0, 1), 0.5), (1, 0, (0.5, 0), (0, 1), 0.5)]
+    >>> r = trajectory_stands(box, feet, [1 / 6], ([0, 0, 0, 1 / 3], [0], [0]), (2.4, 2.5), samples=101)
+    >>> r.ok, round(r.first_failure, 3), int(r.holds.sum()) < len(r.times)
+    (False, 2.453, True)
     """
 
     ok: bool

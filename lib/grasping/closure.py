@@ -138,6 +138,18 @@ class ClosureResult:
         access; None when not closed.
     contact : ndarray of int or None
         For force closure, the contact each column of F belongs to.
+
+    Examples
+    --------
+    Example 12.7: the first grasp closes, with the book's weights; the second does not, and
+    the result names a motion the contacts allow.
+
+    >>> r = form_closure([[0, 0, -1, 2], [-1, 0, 1, 0], [0, -1, 0, 1]])
+    >>> bool(r), r.k.tolist()
+    (True, [2.0, 1.0, 2.0, 1.0])
+    >>> r = form_closure([[0, 0, 0, -2], [-1, 0, 1, 0], [0, -1, 0, -1]])
+    >>> bool(r), np.round(r.twist, 4).tolist()
+    (False, [0.4472, 0.0, -0.8944])
     """
 
     __slots__ = ("closed", "F", "reason", "twist", "contact", "_k", "_k_done")

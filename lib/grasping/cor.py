@@ -49,6 +49,13 @@ class CoR:
         For a translation (``sign == '0'``), the unit direction of motion; otherwise None.
     sign : {'+', '-', '0'}
         '+' counterclockwise (omega_z > 0), '-' clockwise, '0' translation.
+
+    Examples
+    --------
+    >>> twist_to_cor([2.0, 2.0, -4.0])
+    CoR(point=(2.0, 1.0), direction=None, sign='+')
+    >>> twist_to_cor([0.0, 3.0, 4.0])                  # a translation: the CoR is at infinity
+    CoR(point=None, direction=(0.6, 0.8), sign='0')
     """
 
     point: tuple | None = None
@@ -572,6 +579,15 @@ class CoRRegion:
         radians: the CoRs at infinity ("the ring at infinity").
     window : tuple (xmin, xmax, ymin, ymax)
         The box the polygons ``plus.polygon`` and ``minus.polygon`` were clipped to.
+
+    Examples
+    --------
+    Example 12.5: the '+' CoR (0, 0.5) is feasible, the '-' CoR there is not.
+
+    >>> F = contact_wrenches([(0, 0), (2, 0), (1.25, 1.75)], [(0, 1), (0, 1), (-np.sqrt(0.5), -np.sqrt(0.5))])
+    >>> R = cor_region(F)
+    >>> R.contains(CoR((0.0, 0.5), None, "+")), R.contains(CoR((0.0, 0.5), None, "-"))
+    (True, False)
     """
 
     F: np.ndarray
@@ -796,6 +812,14 @@ class ModeCell:
         Window-clipped geometry: polygon (k, 2) for an area, (2, 2) segment ends for an edge,
         (1, 2) for a vertex (each (0, 2) when outside the window); angles (start, end) for an
         arc and (angle, angle) for a direction; empty for the zero twist.
+
+    Examples
+    --------
+    Example 12.5: the cells that are single points, with their contact modes.
+
+    >>> P, N = [(0, 0), (2, 0), (1.25, 1.75)], [(0, 1), (0, 1), (-np.sqrt(0.5), -np.sqrt(0.5))]
+    >>> sorted((c.sign, c.mode) for c in cor_mode_cells(P, N) if c.kind == "vertex")
+    [('+', 'RBB'), ('+', 'SrBSr'), ('-', 'BSlSr')]
     """
 
     sign: str

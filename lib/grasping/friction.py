@@ -13,6 +13,20 @@ __all__ = ["friction_angle", "friction_cone_edges", "friction_cone_wrenches", "l
 def friction_angle(mu) -> float:
     """The friction angle alpha = atan(mu), the half-angle of the friction cone, in radians.
 
+    Parameters
+    ----------
+    mu : float
+        Friction coefficient (>= 0).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If ``mu`` is negative or not a finite number.
+
     Examples
     --------
     >>> round(float(np.degrees(friction_angle(1.0))), 6)

@@ -152,6 +152,14 @@ class MotionConstraints(NamedTuple):
     """Constraints of a kinematic contact model on the relative twist V_A - V_B.
 
     ``A_ineq @ (V_A - V_B) >= 0`` row by row, and ``A_eq @ (V_A - V_B) = 0``.
+
+    Examples
+    --------
+    A frictionless planar contact at (1, 2) with normal (0, 1): one inequality, no equality.
+
+    >>> m = contact_constraints([1, 2], [0, 1])
+    >>> m.A_ineq.tolist(), m.A_eq.shape
+    ([[1.0, 0.0, 1.0]], (0, 3))
     """
 
     A_ineq: np.ndarray

@@ -24,6 +24,22 @@ def point_velocity(twist, point) -> np.ndarray:
     Planar: twist (omega_z, v_x, v_y), point (x, y): velocity (v_x - omega_z y, v_y + omega_z x).
     Spatial: twist (omega, v), point p: velocity v + omega x p.
 
+    Parameters
+    ----------
+    twist : array_like, shape (3,) or (6,)
+        The body's twist in the space frame.
+    point : array_like, shape (2,) or (3,)
+        The point, planar for a planar twist and spatial for a spatial one.
+
+    Returns
+    -------
+    ndarray, shape (2,) or (3,)
+
+    Raises
+    ------
+    ValueError
+        If the shapes do not match or a value is not finite.
+
     Examples
     --------
     >>> point_velocity([1, 0, 0], [2, 0])        # spinning about the origin

@@ -140,6 +140,12 @@ class MotionContact:
         is already slipping that way, so the contact can only keep slipping that way or break.
     name : str
         A name for messages.
+
+    Examples
+    --------
+    >>> c = MotionContact([0.6, 0], [0, 2], 0.5, twist=(0, -0.01, 0))    # the normal is stored normalised
+    >>> c.normal, c.mu
+    ((0.0, 1.0), 0.5)
     """
 
     point: tuple
@@ -188,6 +194,15 @@ class ModeSolution:
     twist : ndarray, shape (3,) or None
         Quasistatic analysis: the body's twist (omega_z, v_x, v_y). With all fingers at rest
         only its direction is meaningful.
+
+    Examples
+    --------
+    Example 12.10's stick: the left finger slides (one edge weight), the right one rolls (two).
+
+    >>> fingers = [MotionContact([0.1, 0], [0, 1], 0.5), MotionContact([0.6, 0], [0, 1], 0.5, twist=(0, -0.01, 0))]
+    >>> s = quasistatic_mode_solutions(fingers, mass=0.2, com=[0.5, 0])[0]
+    >>> s.mode, s.labels, s.contact.tolist()
+    ('SlR', ('Sl', 'R'), [0, 1, 1])
     """
 
     mode: str
@@ -622,6 +637,22 @@ def peg_wedged(points, normals, mu):
 
     That is force closure of the two frictional contacts; the result is the
     :class:`grasping.closure.ClosureResult` of :func:`grasping.closure.force_closure`.
+
+    Parameters
+    ----------
+    points, normals : array_like, shape (2, 2)
+        The two contact points and their normals into the peg.
+    mu : float or sequence of 2 floats
+        Friction coefficients (>= 0).
+
+    Returns
+    -------
+    ClosureResult
+
+    Raises
+    ------
+    ValueError
+        On invalid points, normals or coefficients.
 
     Examples
     --------

@@ -75,6 +75,12 @@ class MeterStickResult:
     truncated : bool
         True when the run stopped after ``max_switches`` switches before the fingers met
         (stick-slip with mu_k close to mu_s switches ever faster as the fingers close in).
+
+    Examples
+    --------
+    >>> r = simulate_meter_stick(10.0, 60.0, 50.0, 1.0, 0.5, 0.5)     # Example 12.10
+    >>> r.modes.tolist(), r.x_com.tolist(), r.fell
+    (['SlR', 'SlSr'], [50.0, 20.0, 10.0], False)
     """
 
     t: np.ndarray

@@ -103,6 +103,16 @@ class ThreeContactResult:
         the planar friction coefficients tan(beta) (only when all three sections are cones).
     planar : ClosureResult or None
         The planar force-closure decision in S, when it was needed.
+
+    Examples
+    --------
+    Figure 12.23's grasp with mu = 0.5: every cone meets the plane S in a planar cone.
+
+    >>> from grasping import scenes
+    >>> s = scenes.three_contact_spatial_grasp(mu=0.5)
+    >>> r = three_contact_force_closure(s.points, s.normals, s.mu)
+    >>> bool(r), r.sections
+    (True, ('cone', 'cone', 'cone'))
     """
 
     __slots__ = ("closed", "reason", "sections", "gamma", "alpha", "beta", "frame", "origin",

@@ -41,6 +41,23 @@ def draw_region(region: HalfPlaneRegion, ax=None, *, color=None, alpha: float = 
     -------
     list of matplotlib artists
         Empty when nothing of the region is inside its window.
+
+    Raises
+    ------
+    ValueError
+        If ``region`` is not a HalfPlaneRegion.
+
+    Examples
+    --------
+    The '+' CoRs of Example 12.5, shaded and marked with their sign:
+
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from grasping.contact import contact_wrenches
+    >>> from grasping.cor import cor_region
+    >>> F = contact_wrenches([(0, 0), (2, 0), (1.25, 1.75)], [(0, 1), (0, 1), (-np.sqrt(0.5), -np.sqrt(0.5))])
+    >>> [a.get_gid() for a in draw_region(cor_region(F, window=(-2, 4, -2, 4)).plus)][:1]
+    ['region-+']
     """
     if not isinstance(region, HalfPlaneRegion):
         raise ValueError(f"region must be a HalfPlaneRegion, got {type(region).__name__}")
@@ -93,6 +110,15 @@ def _draw_both(both: LinearSet, window, ax, gid: str):
 def ring_geometry(window) -> tuple:
     """Centre and radius of the ring at infinity drawn around a window (just outside its corners).
 
+    Parameters
+    ----------
+    window : (xmin, xmax, ymin, ymax)
+
+    Returns
+    -------
+    (ndarray of shape (2,), float)
+        The ring's centre (the window's middle) and radius (1.05 half-diagonals).
+
     Examples
     --------
     >>> centre, radius = ring_geometry((-1, 1, -1, 1))
@@ -135,6 +161,16 @@ def draw_ring(arcs, window, ax=None, *, color=INFINITY, gid: str = "ring", arrow
     Returns
     -------
     list of matplotlib artists
+
+    Examples
+    --------
+    Translations with directions between 0 and 90 degrees light two quarter arcs, where the '+'
+    and the '-' regions would reach them:
+
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> [a.get_gid() for a in draw_ring([(0.0, np.pi / 2)], (-1, 1, -1, 1))][:3]
+    ['ring', 'ring-arc', None]
     """
     ax = axes(ax)
     centre, radius = ring_geometry(window)
@@ -259,6 +295,20 @@ def draw_cor(cor: CoR, ax=None, *, window=None, label: str | None = None, color=
     Returns
     -------
     list of matplotlib artists
+
+    Raises
+    ------
+    ValueError
+        If ``cor`` is not a CoR, or it is a translation and ``window`` is missing.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> [a.get_gid() for a in draw_cor(CoR((2.0, 1.0), None, "+"))]
+    ['cor', None]
+    >>> [a.get_gid() for a in draw_cor(CoR(None, (0.6, 0.8), "0"), window=(-1, 1, -1, 1))]   # on the ring
+    ['cor', None]
     """
     if not isinstance(cor, CoR):
         raise ValueError(f"cor must be a CoR, got {type(cor).__name__}")

@@ -17,6 +17,30 @@ def example_12_7(grasp: int = 1) -> Scene:
     Grasp 1 puts one finger in the lower-left corner (0, 0) and the other in the upper-right
     corner (2, 1): its wrenches are the columns of the book's first matrix F. Grasp 2 moves
     the right finger to the lower-right corner (2, 0), giving the book's second F.
+
+    Parameters
+    ----------
+    grasp : {1, 2}, optional
+        Which of the example's two grasps.
+
+    Returns
+    -------
+    Scene
+        One body with a hole, two disk fingers and four frictionless contacts named 1 to 4.
+
+    Raises
+    ------
+    ValueError
+        If ``grasp`` is not 1 or 2.
+
+    Examples
+    --------
+    Grasp 1: the wrenches (m_z, f_x, f_y) of contacts 1 to 4 are the columns.
+
+    >>> example_12_7(1).wrenches()
+    array([[ 0.,  0., -1.,  2.],
+           [-1.,  0.,  1.,  0.],
+           [ 0., -1.,  0.,  1.]])
     """
     if grasp not in (1, 2):
         raise ValueError(f"grasp must be 1 or 2, got {grasp!r}")
@@ -55,7 +79,22 @@ def example_12_7(grasp: int = 1) -> Scene:
 
 
 def pinwheel_square() -> Scene:
-    """Our own form-closure grasp: four frictionless fingers on a 2 x 2 square, turned like a pinwheel."""
+    """Our own form-closure grasp: four frictionless fingers on a 2 x 2 square, turned like a pinwheel.
+
+    Returns
+    -------
+    Scene
+        The square [-1, 1] x [-1, 1], four disk fingers and their contacts, named 1 to 4.
+
+    Examples
+    --------
+    The contact wrenches (m_z, f_x, f_y), one column per finger:
+
+    >>> pinwheel_square().wrenches()
+    array([[ 0.5,  0.5, -0.5, -0.5],
+           [ 1. , -1. ,  0. ,  0. ],
+           [ 0. ,  0. ,  1. , -1. ]])
+    """
     contacts = (
         Contact((-1.0, -0.5), (1.0, 0.0), name="1"),
         Contact((1.0, 0.5), (-1.0, 0.0), name="2"),
@@ -78,7 +117,23 @@ def pinwheel_square() -> Scene:
 
 
 def three_finger_triangle() -> Scene:
-    """Three frictionless fingers, one on each side of a triangle: never form closure (Theorem 12.6)."""
+    """Three frictionless fingers, one on each side of a triangle: never form closure (Theorem 12.6).
+
+    Returns
+    -------
+    Scene
+        The triangle (0, 0), (3, 0), (1, 2), three disk fingers and their contacts, named 1 to 3.
+
+    Examples
+    --------
+    The contact points and their unit inward normals:
+
+    >>> s = three_finger_triangle()
+    >>> np.round(s.points, 4).tolist()
+    [[1.2, 0.0], [2.0, 1.0], [0.4, 0.8]]
+    >>> (np.round(s.normals, 4) + 0.0).tolist()
+    [[0.0, 1.0], [-0.7071, -0.7071], [0.8944, -0.4472]]
+    """
     verts = np.array([(0.0, 0.0), (3.0, 0.0), (1.0, 2.0)])
     contacts = []
     for k, s in enumerate((0.4, 0.5, 0.6)):
@@ -103,7 +158,34 @@ def three_finger_triangle() -> Scene:
 
 
 def disk_with_fingers(count: int = 5) -> Scene:
-    """An exceptional body: a disk touched by ``count`` frictionless fingers; it can always spin."""
+    """An exceptional body: a disk touched by ``count`` frictionless fingers; it can always spin.
+
+    Parameters
+    ----------
+    count : int, optional
+        The number of fingers (>= 1), spaced evenly around the unit disk; the first sits
+        at the angle 90/count degrees.
+
+    Returns
+    -------
+    Scene
+        The unit disk, ``count`` disk fingers and their contacts, named 1 to ``count``.
+
+    Raises
+    ------
+    ValueError
+        If ``count`` is not a positive integer.
+
+    Examples
+    --------
+    Every normal points at the centre, so every moment m_z (the first row) is zero:
+
+    >>> s = disk_with_fingers(3)
+    >>> (np.round(s.points, 4) + 0.0).tolist()
+    [[0.866, 0.5], [-0.866, 0.5], [0.0, -1.0]]
+    >>> (np.round(s.wrenches()[0], 4) + 0.0).tolist()
+    [0.0, 0.0, 0.0]
+    """
     count = as_int(count, "count", minimum=1)
     angles = 2 * np.pi * (np.arange(count) + 0.25) / count
     contacts = tuple(
@@ -125,7 +207,21 @@ def disk_with_fingers(count: int = 5) -> Scene:
 
 
 def cube_seven_fingers() -> Scene:
-    """Our own spatial form-closure grasp: seven frictionless fingers on a 2 x 2 x 2 cube (Theorem 12.6's minimum)."""
+    """Our own spatial form-closure grasp: seven frictionless fingers on a 2 x 2 x 2 cube (Theorem 12.6's minimum).
+
+    Returns
+    -------
+    Scene
+        Spatial: the cube as one :class:`Box` and seven contacts named 1 to 7 (the fingers are not drawn).
+
+    Examples
+    --------
+    Contact 1 pushes up on the bottom face; its spatial wrench is (m, f) = (p x n, n):
+
+    >>> s = cube_seven_fingers()
+    >>> s.points[0].tolist(), s.normals[0].tolist(), s.wrenches()[:, 0].tolist()
+    ([-0.5, 0.5, -1.0], [0.0, 0.0, 1.0], [0.5, 0.5, 0.0, 0.0, 0.0, 1.0])
+    """
     points = [(-0.5, 0.5, -1.0), (0.5, -1.0, 0.5), (-0.5, -0.5, 1.0), (-1.0, 0.5, -0.5), (1.0, -0.5, 0.5),
               (0.5, 0.5, 1.0), (-0.5, 1.0, -0.5)]
     normals = [(0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (0.0, 0.0, -1.0), (1.0, 0.0, 0.0), (-1.0, 0.0, 0.0),

@@ -32,6 +32,20 @@ def figure_12_7() -> Scene:
 
     ``extras``: ``twist`` (the body's twist), ``points`` and ``velocities`` (two body points
     and their velocities), ``cor`` (the CoR point and sign).
+
+    Returns
+    -------
+    Scene
+        One body and no contacts; the motion is in ``extras``.
+
+    Examples
+    --------
+    A unit-rate '+' rotation about (-1, 2.5), as the twist (omega_z, v_x, v_y), and the
+    velocities of the two marked points:
+
+    >>> s = figure_12_7()
+    >>> s.extras["twist"], s.extras["velocities"]
+    ((1.0, 2.5, 1.0), ((2.0, 1.5), (1.5, 3.0)))
     """
     cor, w = (-1.0, 2.5), 1.0
     points = ((0.5, 0.5), (2.0, 1.0))
@@ -55,6 +69,20 @@ def figure_12_9() -> Scene:
     """Figure 12.9: a twist cone whose CoRs form a '+' and a '-' region that meet at infinity.
 
     ``extras``: ``twists`` (3 x 3 generators as columns) and ``cors`` ((point, sign) of each).
+
+    Returns
+    -------
+    Scene
+        No bodies and no contacts; only the cone's generators in ``extras``.
+
+    Examples
+    --------
+    The generating twists (omega_z, v_x, v_y) are the columns:
+
+    >>> figure_12_9().extras["twists"]
+    array([[ 1. ,  1. , -1. ],
+           [ 0. ,  0. , -1.5],
+           [ 0. , -2. ,  1. ]])
     """
     cors = (((0.0, 0.0), "+"), ((2.0, 0.0), "+"), ((1.0, 1.5), "-"))
     return Scene(
@@ -87,6 +115,33 @@ def figure_12_10(part: str = "a") -> Scene:
     """Figure 12.10 (a)-(d): CoR regions of nonnegative combinations of two or three twists.
 
     ``extras``: ``twists`` (3 x k generators as columns) and ``cors`` ((point, sign) of each).
+
+    Parameters
+    ----------
+    part : {'a', 'b', 'c', 'd'}, optional
+        The panel: (a) and (b) combine two twists, (c) and (d) three.
+
+    Returns
+    -------
+    Scene
+        No bodies and no contacts; only the generators in ``extras``.
+
+    Raises
+    ------
+    ValueError
+        If ``part`` is not one of 'a', 'b', 'c', 'd'.
+
+    Examples
+    --------
+    Panel (b): a '+' CoR at (0, 0) and a '-' CoR at (2, 1), as unit-rate twist columns.
+
+    >>> s = figure_12_10("b")
+    >>> s.extras["cors"]
+    (((0.0, 0.0), '+'), ((2.0, 1.0), '-'))
+    >>> s.extras["twists"]
+    array([[ 1., -1.],
+           [ 0., -1.],
+           [ 0.,  2.]])
     """
     if part not in _FIG_12_10:
         raise ValueError(f"part must be one of 'a', 'b', 'c', 'd', got {part!r}")
@@ -105,6 +160,17 @@ def figure_12_11() -> Scene:
 
     ``extras``: ``cors``: three (point, sign) pairs: left of the normal, and on the normal
     above the contact with either sign.
+
+    Returns
+    -------
+    Scene
+        One body, one finger and its contact at the origin.
+
+    Examples
+    --------
+    >>> s = figure_12_11()
+    >>> s.points.tolist(), s.normals.tolist(), s.wrenches()[:, 0].tolist()
+    ([[0.0, 0.0]], [[0.0, 1.0]], [0.0, 0.0, 1.0])
     """
     contact = Contact((0.0, 0.0), (0.0, 1.0), name="1")
     return Scene(
@@ -142,6 +208,21 @@ def example_12_5() -> Scene:
 
     Its feasible CoRs form one convex region that wraps around infinity; the '+' CoR at
     (0, 0.5), on the normals of contacts 1 and 3, has contact mode SrBSr.
+
+    Returns
+    -------
+    Scene
+        One body, the finger and three contacts: 1 and 2 on the table, 3 the finger;
+        ``extras['table']`` is the table's segment and ``extras['sr_b_sr']`` that CoR.
+
+    Examples
+    --------
+    The wrenches (m_z, f_x, f_y) of contacts 1, 2 and 3 as columns:
+
+    >>> np.round(example_12_5().wrenches(), 4)
+    array([[ 0.    ,  2.    ,  0.3536],
+           [ 0.    ,  0.    , -0.7071],
+           [ 1.    ,  1.    , -0.7071]])
     """
     return Scene(
         name="example_12_5",
@@ -162,6 +243,27 @@ def figure_12_13(part: str = "left") -> Scene:
     the body's corner (-0.5, 0.25) with normal (1, 0), leaves only a small triangle of '+' CoRs.
     'right': the same finger tilted so its normal is (cos 30 deg, sin 30 deg): no motion is left
     (form closure).
+
+    Parameters
+    ----------
+    part : {'left', 'middle', 'right'}, optional
+        The panel of the figure.
+
+    Returns
+    -------
+    Scene
+        The body of Example 12.5 with three contacts ('left') or four ('middle', 'right').
+
+    Raises
+    ------
+    ValueError
+        If ``part`` is not 'left', 'middle' or 'right'.
+
+    Examples
+    --------
+    >>> s = figure_12_13("right")
+    >>> len(s.contacts), s.points[3].tolist(), np.round(s.normals[3], 4).tolist()
+    (4, [-0.5, 0.25], [0.866, 0.5])
     """
     parts = ("left", "middle", "right")
     if part not in parts:
@@ -195,6 +297,17 @@ def figure_12_20() -> Scene:
     """Figure 12.20: the wrench (2.5, -1, 2) as an arrow, and the sum of two wrenches.
 
     ``extras``: ``wrench`` (the book's wrench) and ``other`` (a second wrench to add to it).
+
+    Returns
+    -------
+    Scene
+        No bodies and no contacts; the two wrenches (m_z, f_x, f_y) are in ``extras``.
+
+    Examples
+    --------
+    >>> s = figure_12_20()
+    >>> s.extras["wrench"], s.extras["other"]
+    ((2.5, -1.0, 2.0), (-1.0, 1.0, 0.5))
     """
     return Scene(
         name="figure_12_20",
@@ -218,6 +331,31 @@ def figure_12_21(part: str = "c") -> Scene:
     triangle: nothing stays consistently labelled and the wrenches span all of R^3.
 
     ``extras``: ``wrenches`` (3 x k, the lines of force as columns).
+
+    Parameters
+    ----------
+    part : {'a', 'b', 'c', 'd'}, optional
+        How many lines of force: one, two, three or four ('d' is the fourth-wrench case).
+
+    Returns
+    -------
+    Scene
+        The slab, the contacts in use with their fingers, and the wrenches in ``extras``.
+
+    Raises
+    ------
+    ValueError
+        If ``part`` is not one of 'a', 'b', 'c', 'd'.
+
+    Examples
+    --------
+    Panel (c): the two friction-cone edges at the origin and the finger's wrench, as
+    columns (m_z, f_x, f_y):
+
+    >>> np.round(figure_12_21("c").extras["wrenches"], 4)
+    array([[ 0.    ,  0.    ,  1.    ],
+           [-0.4472,  0.4472,  0.    ],
+           [ 0.8944,  0.8944, -1.    ]])
     """
     parts = ("a", "b", "c", "d")
     if part not in parts:

@@ -16,6 +16,17 @@ def example_12_2() -> Scene:
 
     Drawn in the z = 0 plane: A (body 1) is a disk resting on the flat top of B (body 2).
     ``extras`` holds the spatial point and normal and the planar wrench (m_z, f_x, f_y) = (1, 0, 1).
+
+    Returns
+    -------
+    Scene
+        Two bodies, A (1) and B (2), and the one contact p, whose normal points into A.
+
+    Examples
+    --------
+    >>> s = example_12_2()
+    >>> s.points.tolist(), s.normals.tolist(), s.wrenches()[:, 0].tolist()
+    ([[1.0, 2.0]], [[0.0, 1.0]], [1.0, 0.0, 1.0])
     """
     contact = Contact((1.0, 2.0), (0.0, 1.0), name="p", body=1, other=2)
     return Scene(
@@ -63,10 +74,28 @@ def example_12_3(panel: str = "c", *, moving: bool = True) -> Scene:
         Panel (c) only: set False to hold the lower finger still (the caption's last
         sentence: then only RRR is feasible).
 
+    Returns
+    -------
+    Scene
+        One hexagon and one, two or three contacts (named 1, 2, 3) with their fingers.
+
+    Raises
+    ------
+    ValueError
+        If ``panel`` is not 'a', 'b' or 'c'.
+
     Notes
     -----
     The hexagon may only translate: ``extras['subspace'] == 'translation'``.
     ``extras['other_twists']`` gives the partner's planar twist at each contact.
+
+    Examples
+    --------
+    Panel (c): the inward normals of the three contacts, and the lower finger's twist.
+
+    >>> s = example_12_3("c")
+    >>> np.round(s.normals, 4).tolist(), s.extras["other_twists"][2]
+    ([[0.866, -0.5], [-0.866, -0.5], [0.0, 1.0]], (0.0, 1.0, -1.0))
     """
     if panel not in ("a", "b", "c"):
         raise ValueError(f"panel must be 'a', 'b' or 'c', got {panel!r}")
@@ -122,6 +151,21 @@ def example_12_4() -> Scene:
     (m_z, f_x, f_y) order the wrenches are F1 = (-2, 0, 1), F2 = (1, -1, 0), F3 = (1, 1, 0),
     and the contacts below lie on those lines of force. ``extras['book_wrenches']`` keeps
     the printed triples.
+
+    Returns
+    -------
+    Scene
+        Three contacts and no body; ``extras`` also holds each ``lines_of_force`` as a
+        (point, direction) pair and where the drawing is truncated.
+
+    Examples
+    --------
+    The wrenches (m_z, f_x, f_y) F1, F2, F3 are the columns:
+
+    >>> example_12_4().wrenches()
+    array([[-2.,  1.,  1.],
+           [ 0., -1.,  1.],
+           [ 1.,  0.,  0.]])
     """
     contacts = (
         Contact((-2.0, -1.5), (0.0, 1.0), name="1"),

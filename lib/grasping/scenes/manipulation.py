@@ -61,6 +61,19 @@ def polygon_mass_properties(vertices, density: float = 1.0):
 def assembly_input(scene: Scene):
     """The (bodies, contacts) of a scene in the form :func:`grasping.assembly.assembly_stands` takes.
 
+    Parameters
+    ----------
+    scene : Scene
+        A planar scene whose bodies have a mass and a centre of mass, and whose contacts
+        name the two bodies they join (``body``, ``other``; 0 is the ground).
+
+    Returns
+    -------
+    bodies : list of (mass, com)
+        One entry per body, in scene order (bodies are numbered from 1).
+    contacts : list of (body, other, point, normal, mu)
+        One entry per contact; ``normal`` points into ``body``.
+
     Examples
     --------
     >>> from grasping.assembly import assembly_stands
