@@ -366,3 +366,48 @@ def test_scene_weights_point_down_from_each_centre_of_mass():
     with pytest.raises(ValueError, match="weight"):
         draw_scene(arch, ax, weight=-1)
     plt.close(fig)
+
+
+def test_contact_twist_space_plane_line_and_labels_follow_the_contact():
+    from grasping.contact import contact_wrench
+    from grasping.labels import contact_label, point_velocity
+    from grasping.plotting import draw_contact_twist_space
+
+    rng = np.random.default_rng(5)
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    for _ in range(20):
+        p, n = rng.normal(size=2), rng.normal(size=2)
+        twists = rng.normal(size=(6, 3))
+        artists, labels = draw_contact_twist_space(p, n, ax, twists=twists, extent=2.0)
+        by = {a.get_gid(): a for a in artists if a.get_gid()}
+        F = contact_wrench(p, n)
+        plane = by["plane"]                                       # its 3-D corners, as drawn (matplotlib keeps
+        corners = np.asarray(plane._faces[0] if hasattr(plane, "_faces") else plane._vec[:3].T)  # them privately)
+        assert corners.shape == (4, 3)
+        line = np.column_stack(by["rolling-line"].get_data_3d())
+        for V in line:                                           # the rolling line: the contact point stands still
+            assert np.allclose(point_velocity(V, p), 0, atol=1e-9) and abs(F @ V) < 1e-9
+        assert np.allclose(corners @ F, 0, atol=1e-9)           # the plane: F^T V = 0
+        assert labels == [contact_label(V, p, n) for V in twists]
+        ax.clear()
+    with pytest.raises(ValueError, match="normal"):
+        draw_contact_twist_space([0, 0], [0, 0])
+    plt.close("all")
+
+
+def test_twist_rays_meet_the_planes_or_the_circle_along_each_twist():
+    from grasping.plotting import draw_twist_rays
+
+    rng = np.random.default_rng(8)
+    V = np.vstack([rng.normal(size=(30, 3)), [[0.0, 3.0, 4.0], [0.0, -1.0, 0.0]]])
+    artists, hits = draw_twist_rays(V, names=[str(i) for i in range(len(V))])
+    for v, h in zip(V, hits):
+        assert np.allclose(np.cross(v, h), 0, atol=1e-9) and v @ h > 0          # on the ray of v
+        assert np.isclose(abs(h[0]), 1) or (h[0] == 0 and np.isclose(np.hypot(h[1], h[2]), 1))
+    assert sum(1 for a in artists if (a.get_gid() or "").startswith("ray-")) == len(V)
+    with pytest.raises(ValueError, match="non-zero"):
+        draw_twist_rays([[0.0, 0.0, 0.0]])
+    with pytest.raises(ValueError, match="names"):
+        draw_twist_rays([[1.0, 0.0, 0.0]], names=["a", "b"])
+    plt.close("all")

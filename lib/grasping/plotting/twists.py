@@ -8,9 +8,9 @@ from .. import tolerances
 from .._geometry import clip_half_planes
 from .._validate import as_point_rows, as_scalar, as_wrench_matrix, choice
 from ..kinematics import FeasibleTwists
-from ._common import BODY_EDGE, MINUS, NORMAL, PLUS
+from ._common import BODY_EDGE, BOTH, MINUS, NORMAL, PLUS
 
-__all__ = ["draw_twist_cone", "draw_twist_polygon"]
+__all__ = ["draw_twist_cone", "draw_twist_polygon", "draw_contact_twist_space", "draw_twist_rays"]
 
 _AXES = ("omega_z", "v_x", "v_y")
 _TEX = {"omega_z": r"$\omega_z$", "v_x": r"$v_x$", "v_y": r"$v_y$"}
@@ -245,3 +245,160 @@ def draw_twist_polygon(twists: FeasibleTwists, ax=None, *, extent: float | None 
     ax.set_xlabel(labels[0])
     ax.set_ylabel(labels[1])
     return artists
+
+
+_LABEL_COLOURS = {"R": "black", "Sl": PLUS, "Sr": MINUS, "B": BOTH, None: "red"}
+
+
+def draw_contact_twist_space(point, normal, ax=None, *, twists=None, extent: float = 1.5):
+    """Draw one planar contact's constraint in twist space (omega_z, v_x, v_y), as in Figure 12.3.
+
+    The contact at ``point`` with inward ``normal`` has the wrench F = (p x n, n). Twists with
+    F^T V = 0 form the roll-slide plane (drawn grey); on it, the twists whose body point at the
+    contact stands still, V = omega (1, p_y, -p_x), form the rolling line (black). F is drawn
+    as an arrow from the origin, pointing to the side of the plane where the contact breaks.
+    Each of ``twists`` is placed as a dot coloured by its contact label (R black, Sl '+' blue,
+    Sr '-' orange, B purple, penetrating red) and written beside it.
+
+    Parameters
+    ----------
+    point, normal : array_like, shape (2,)
+        The contact point and the normal into the body.
+    ax : matplotlib 3-D Axes, optional
+        Where to draw; a new 3-D figure when omitted.
+    twists : array_like, shape (k, 3), optional
+        Body twists (omega_z, v_x, v_y) to place and label (the other body stands still).
+    extent : float, optional
+        Half-size of the drawn piece of plane and line (> 0); enlarged to reach every twist.
+
+    Returns
+    -------
+    (artists, labels)
+        The artists (gids ``'plane'``, ``'rolling-line'``, ``'wrench'``, ``'twist-i'``) and the
+        contact label of each twist (None: penetrating), from :func:`grasping.contact_label`.
+
+    Raises
+    ------
+    ValueError
+        If the point or normal is not a finite 2-vector, the normal is zero, a twist is not a
+        finite 3-vector, ``extent`` is not positive or ``ax`` is not 3-D.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> artists, labels = draw_contact_twist_space([1, 2], [0, 1], twists=[[1, 2, -1], [0, 0, 1.2]])
+    >>> labels, [a.get_gid() for a in artists][:3]
+    (['R', 'B'], ['plane', 'rolling-line', 'wrench'])
+    """
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    from .._validate import as_unit, as_vector
+    from ..contact import contact_wrench
+    from ..labels import contact_label
+
+    p = as_vector(point, "point", sizes=(2,))
+    n = as_unit(normal, "normal", sizes=(2,))
+    extent = as_scalar(extent, "extent", positive=True)
+    V = np.zeros((0, 3)) if twists is None else as_point_rows(twists, "twists", (3,))
+    ax = _axes3d(ax)
+    F = contact_wrench(p, n)
+    basis = np.linalg.svd(F[None, :])[2][1:]           # two unit twists with F^T V = 0
+    if V.shape[0]:                                     # large enough to hold the twists' feet on it
+        extent = max(extent, 1.1 * float(np.abs(V @ basis.T).max()))
+    corners = [extent * (a * basis[0] + b * basis[1]) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    plane = Poly3DCollection([corners], facecolor="0.55", edgecolor="0.4", alpha=0.25)
+    art = ax.add_collection3d(plane) or plane
+    art.set_gid("plane")
+    artists = [art]
+    roll = np.array([1.0, p[1], -p[0]])
+    roll /= np.linalg.norm(roll)
+    (line,) = ax.plot(*np.outer([-extent, extent], roll).T, color="black", lw=2.5, label="rolling line (R)")
+    line.set_gid("rolling-line")
+    arrow = ax.quiver(0, 0, 0, *F, color=NORMAL, lw=2, arrow_length_ratio=0.2)
+    arrow.set_gid("wrench")
+    artists += [line, arrow, ax.text(*(1.1 * F), r"$\mathcal{F}$", color=NORMAL)]
+    labels = []
+    for i, v in enumerate(V):
+        lab = contact_label(v, p, n)
+        labels.append(lab)
+        dot = ax.scatter(*v, color=_LABEL_COLOURS[lab], s=30, depthshade=False)
+        dot.set_gid(f"twist-{i}")
+        artists += [dot, ax.text(*v, f"  {lab if lab else 'penetrates'}", fontsize=9)]
+    ax.set_xlabel(r"$\omega_z$")
+    ax.set_ylabel(r"$v_x$")
+    ax.set_zlabel(r"$v_y$")
+    return artists, labels
+
+
+def draw_twist_rays(twists, ax=None, *, names=None, extent: float = 2.5):
+    """Draw how each ray of planar twists meets the '+' plane, the '-' plane or the circle (Figure 12.8).
+
+    In (v_x, v_y, omega_z) axes: the planes omega_z = 1 ('+' CoRs) and omega_z = -1 ('-' CoRs)
+    and the unit circle in omega_z = 0 (translations). Each twist's ray {k V : k > 0} is drawn
+    from the origin past the point where it meets them, :func:`grasping.cor_to_twist` of its CoR.
+
+    Parameters
+    ----------
+    twists : array_like, shape (k, 3)
+        Non-zero twists (omega_z, v_x, v_y).
+    ax : matplotlib 3-D Axes, optional
+    names : sequence of str, optional
+        A label per twist.
+    extent : float, optional
+        Half-size of the drawn planes (> 0).
+
+    Returns
+    -------
+    (artists, hits)
+        The artists (gids ``'plus-plane'``, ``'minus-plane'``, ``'circle'``, ``'ray-i'``) and,
+        per twist, the point (omega_z, v_x, v_y) where its ray meets a plane or the circle.
+
+    Raises
+    ------
+    ValueError
+        If a twist is zero or not a finite 3-vector, ``names`` has the wrong length,
+        ``extent`` is not positive or ``ax`` is not 3-D.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> _, hits = draw_twist_rays([[2.0, 2.0, -4.0], [0.0, 3.0, 4.0]])
+    >>> np.round(hits, 6).tolist()
+    [[1.0, 1.0, -2.0], [0.0, 0.6, 0.8]]
+    """
+    from ..cor import cor_to_twist, twist_to_cor
+
+    V = as_point_rows(twists, "twists", (3,))
+    if np.any(np.linalg.norm(V, axis=1) <= tolerances.ZERO):
+        raise ValueError("twists must be non-zero: the zero twist has no CoR")
+    if names is not None and len(names) != len(V):
+        raise ValueError(f"names must give one label per twist ({len(V)}), got {len(names)}")
+    extent = as_scalar(extent, "extent", positive=True)
+    ax = _axes3d(ax)
+    grid = np.linspace(-extent, extent, 2)
+    X, Y = np.meshgrid(grid, grid)
+    artists = []
+    for w, colour, gid in ((1, PLUS, "plus-plane"), (-1, MINUS, "minus-plane")):
+        surface = ax.plot_surface(X, Y, w + 0 * X, color=colour, alpha=0.15)
+        surface.set_gid(gid)
+        artists += [surface, ax.text(-extent, extent, w + 0.1, "'+' plane" if w > 0 else "'\u2212' plane",
+                                     color=colour, fontsize=9)]
+    t = np.linspace(0, 2 * np.pi, 100)
+    (circle,) = ax.plot(np.cos(t), np.sin(t), 0 * t, color=BODY_EDGE, lw=2, label="circle of translations")
+    circle.set_gid("circle")
+    artists.append(circle)
+    hits = np.array([cor_to_twist(twist_to_cor(v)) for v in V]).reshape(-1, 3)
+    for i, hit in enumerate(hits):
+        end = 1.5 * hit
+        (ray,) = ax.plot([0, end[1]], [0, end[2]], [0, end[0]], "-", color=f"C{i}", lw=2)
+        ray.set_gid(f"ray-{i}")
+        artists += [ray, ax.scatter([hit[1]], [hit[2]], [hit[0]], color=f"C{i}", s=30, depthshade=False)]
+        if names is not None:
+            artists.append(ax.text(end[1], end[2], end[0], f" {names[i]}", color=f"C{i}", fontsize=10))
+    artists.append(ax.scatter([0], [0], [0], color="k", s=15))
+    ax.set_xlabel("$v_x$")
+    ax.set_ylabel("$v_y$")
+    ax.set_zlabel(r"$\omega_z$")
+    return artists, hits
