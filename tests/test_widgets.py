@@ -542,6 +542,18 @@ def test_cor_sketch_vertices_pin_down_the_regions_shape():
     assert all(p["ok"] for p in g["points"]) and not g["passed"]      # right signs, but not the corners
 
 
+def _live_widget_count():
+    import warnings
+
+    import ipywidgets as W
+
+    with warnings.catch_warnings():   # ipywidgets 8 deprecates the public name of its widget registry
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return len(W.Widget.widgets)
+
+
+# ipympl's own toolbar passes an argument traitlets deprecates; not this course's code
+@pytest.mark.filterwarnings("ignore:Passing unrecognized arguments to super\\(Toolbar\\):DeprecationWarning")
 def test_closed_live_widgets_leave_no_figure_or_widget_behind():
     """A long session makes many widgets: pyplot never holds their ipympl figures, and close()
     frees the canvas, every control and the figure (no "more than 20 figures" warning)."""
@@ -549,13 +561,12 @@ def test_closed_live_widgets_leave_no_figure_or_widget_behind():
     import warnings
     import weakref
 
-    import ipywidgets as W
     import matplotlib.pyplot as plt
 
     from grasping.widgets import CoRWidget, MomentLabelWidget
 
     gc.collect()
-    before_widgets, before_figs = len(W.Widget.widgets), plt.get_fignums()
+    before_widgets, before_figs = _live_widget_count(), plt.get_fignums()
     figures = []
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
@@ -569,7 +580,7 @@ def test_closed_live_widgets_leave_no_figure_or_widget_behind():
             del w
     gc.collect()
     assert plt.get_fignums() == before_figs
-    assert len(W.Widget.widgets) == before_widgets
+    assert _live_widget_count() == before_widgets
     assert not [f for f in figures if f() is not None]
 
 
