@@ -566,7 +566,7 @@ def test_closed_live_widgets_leave_no_figure_or_widget_behind():
     from grasping.widgets import CoRWidget, MomentLabelWidget
 
     gc.collect()
-    before_widgets, before_figs = _live_widget_count(), plt.get_fignums()
+    before_widgets, before_figs, backend = _live_widget_count(), plt.get_fignums(), matplotlib.get_backend()
     figures = []
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
@@ -581,6 +581,7 @@ def test_closed_live_widgets_leave_no_figure_or_widget_behind():
     gc.collect()
     assert plt.get_fignums() == before_figs
     assert _live_widget_count() == before_widgets
+    assert matplotlib.get_backend() == backend        # the notebook's own pyplot backend is left alone
     assert not [f for f in figures if f() is not None]
 
 

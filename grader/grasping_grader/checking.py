@@ -189,3 +189,30 @@ def run_cases(
     if noise:
         print(f"  note: your code wrote {len(noise)} warning(s) or error line(s), first: {short(noise[0], 100)}")
     return Score(earned, points, passed, total, label)
+
+
+def cases_arg(cases: str) -> str:
+    """``cases`` checked: 'book' or 'hidden'."""
+    if cases not in ("book", "hidden"):
+        raise ValueError(f"cases must be 'book' or 'hidden', got {cases!r}")
+    return cases
+
+
+def book_or_hidden(label: str, fn: Callable, book: Callable, hidden: Callable, check_id: str, *, points: float,
+                   cases: str, context, compare: Callable, hidden_compare: Callable | None = None) -> Score:
+    """The book's cases (visible, full feedback) or this student's hidden cases (kinds only).
+
+    ``book()`` gives the visible cases; ``hidden(rng)`` draws the hidden ones from the student's
+    generator for ``check_id`` (see :meth:`grasping_grader.context.GradingContext.rng`). A function
+    that uses the library is warned about on the visible cases, where students run the check.
+    """
+    from .context import current_context
+
+    if cases_arg(cases) == "book":
+        return run_cases(f"{label}, book cases", fn, book(), points=points, hidden=False, compare=compare,
+                         forbid="grasping")
+    ctx = context or current_context()
+    if ctx.secret is None:
+        print("(no grading secret here: these hidden cases use a development seed)")
+    return run_cases(f"{label}, hidden cases", fn, hidden(ctx.rng(check_id)), points=points, hidden=True,
+                     compare=hidden_compare or compare)

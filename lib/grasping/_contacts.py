@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_int, as_point_normal, as_vector
+from ._validate import as_int, as_nonempty_list, as_point_normal, as_vector
 
 __all__ = ["parse_assembly"]
 
@@ -16,12 +16,7 @@ def parse_assembly(num_bodies, contacts):
     contact i; w_i is the twist of a controlled partner when j = 0 (zero for the ground).
     """
     m = as_int(num_bodies, "num_bodies", minimum=1)
-    try:
-        items = list(contacts)
-    except TypeError:
-        raise ValueError("contacts must be a list of (i, j, point, normal) tuples") from None
-    if not items:
-        raise ValueError("contacts must hold at least one contact")
+    items = as_nonempty_list(contacts, "contacts", "contact (i, j, point, normal)")
     d = None
     pts, nrm, Gs, ws = [], [], [], []
     for k, c in enumerate(items):

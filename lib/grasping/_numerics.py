@@ -16,6 +16,7 @@ __all__ = [
     "least_force_terms",
     "contact_forces",
     "format_vector",
+    "bisect_switch",
 ]
 
 
@@ -107,3 +108,18 @@ def contact_forces(k: np.ndarray, edge_forces: np.ndarray, owner: np.ndarray, co
 def format_vector(v) -> str:
     """A vector for a result's reason text: '(1, -0.5, 0)', three significant digits, round-off shown as 0."""
     return "(" + ", ".join(f"{x:.3g}" for x in np.where(np.abs(v) < 5e-10, 0.0, v)) + ")"
+
+
+def bisect_switch(holds, lo: float, hi: float, width: float) -> tuple[float, float]:
+    """Narrow [lo, hi] around where a yes/no property switches, to at most ``width``.
+
+    ``holds`` is taken as false at ``lo`` and true at ``hi`` (not evaluated there); the
+    returned bracket keeps that: false at its low end, true at its high end.
+    """
+    while hi - lo > width:
+        mid = 0.5 * (lo + hi)
+        if holds(mid):
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi

@@ -14,6 +14,7 @@ __all__ = [
     "as_unit",
     "as_point_rows",
     "as_unit_rows",
+    "as_nonempty_list",
     "as_point_normal",
     "as_points_normals",
     "as_twist_rows",
@@ -83,6 +84,17 @@ def as_point_rows(x, name: str, dims=(2, 3), allow_empty: bool = False) -> np.nd
     if a.shape[0] == 0 and not allow_empty:
         raise ValueError(f"{name} must hold at least one vector, got none")
     return a
+
+
+def as_nonempty_list(x, name: str, what: str) -> list:
+    """``x`` as a list with at least one item; ``what`` says what an item is, for the message."""
+    try:
+        items = list(x)
+    except TypeError:
+        raise ValueError(f"{name} must be a list of {what}, got {type(x).__name__}") from None
+    if not items:
+        raise ValueError(f"{name} must hold at least one {what}, got none")
+    return items
 
 
 def as_unit_rows(x, name: str, dims=(2, 3), allow_empty: bool = False) -> np.ndarray:

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import tolerances
 from ._numerics import contact_forces, least_force_terms, solve_lp
-from ._validate import as_float_array, as_int, as_per_item, as_scalar, as_unit, as_vector
+from ._validate import as_float_array, as_int, as_nonempty_list, as_per_item, as_scalar, as_unit, as_vector
 from .friction import friction_cone_wrenches
 
 __all__ = ["AssemblyResult", "TrajectoryResult", "assembly_stands", "trajectory_stands", "assembly_wrenches"]
@@ -20,12 +20,7 @@ _NO_BALANCE = "no contact forces inside the friction cones balance every body"
 # --- input ----------------------------------------------------------------------------------------
 
 def _check_bodies(bodies):
-    try:
-        items = list(bodies)
-    except TypeError:
-        raise ValueError(f"bodies must be a list of (mass, (x, y)), got {type(bodies).__name__}") from None
-    if not items:
-        raise ValueError("bodies must hold at least one (mass, (x, y)), got none")
+    items = as_nonempty_list(bodies, "bodies", "(mass, (x, y))")
     masses, coms = [], []
     for b, item in enumerate(items, start=1):
         try:

@@ -7,6 +7,7 @@ from itertools import combinations
 import numpy as np
 
 from . import tolerances
+from ._numerics import bisect_switch
 from ._validate import as_int, as_points_normals, as_scalar
 from .closure import force_closure, form_closure
 from .contact import contact_wrenches
@@ -88,14 +89,8 @@ def _spatial_min_friction(P, N, facets: int, inscribed: bool, mu_max: float) -> 
     hi = float(np.arctan(mu_max))
     if not closed(hi):
         return float("inf")
-    lo = 0.0
     # bisection on the friction angle keeps the bracket finite however large mu gets
-    while hi - lo > _ANGLE_BISECTION:
-        mid = 0.5 * (lo + hi)
-        if closed(mid):
-            hi = mid
-        else:
-            lo = mid
+    _, hi = bisect_switch(closed, 0.0, hi, _ANGLE_BISECTION)
     return float(np.tan(hi))
 
 

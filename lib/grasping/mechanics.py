@@ -10,7 +10,7 @@ import numpy as np
 from . import tolerances
 from ._geometry import point_velocity_rows
 from ._numerics import contact_forces, least_force_terms, solve_lp
-from ._validate import as_float_array, as_point_rows, as_scalar, as_unit, as_vector, choice
+from ._validate import as_float_array, as_nonempty_list, as_point_rows, as_scalar, as_unit, as_vector, choice
 from .closure import force_closure
 from .friction import friction_cone_wrenches, label_wrench_cone
 from .modes import mode_labels
@@ -218,12 +218,7 @@ class ModeSolution:
 def _check_contacts(contacts) -> list[MotionContact]:
     if isinstance(contacts, MotionContact):
         contacts = [contacts]
-    try:
-        contacts = list(contacts)
-    except TypeError:
-        raise ValueError(f"contacts must be a list of MotionContact, got {type(contacts).__name__}") from None
-    if not contacts:
-        raise ValueError("contacts must hold at least one MotionContact, got none")
+    contacts = as_nonempty_list(contacts, "contacts", "MotionContact")
     for i, c in enumerate(contacts):
         if not isinstance(c, MotionContact):
             raise ValueError(f"contacts[{i}] must be a MotionContact, got {type(c).__name__}")
@@ -757,6 +752,16 @@ def rod_balancing_places(xs, side, *, support_x, mu, com_x=0.0, mass=1.0, g=9.81
 BOX_OUTCOMES = {("Sr", "Sr"): "slide", ("B", "R"): "tip", ("B", "Sr"): "slide and tip"}
 
 
+def pushed_box_input(width, height, push_height, mu) -> tuple[float, float, float, float]:
+    """The pushed box's sizes, finger height and table friction, checked (Exercise 12.23)."""
+    w = as_scalar(width, "width", positive=True)
+    h = as_scalar(height, "height", positive=True)
+    yp = as_scalar(push_height, "push_height", positive=True)
+    if yp > h:
+        raise ValueError(f"push_height must be at most height ({h:g}), got {yp:g}")
+    return w, h, yp, as_scalar(mu, "mu", minimum=0.0)
+
+
 def pushed_box_outcomes(width, height, push_height, mu, *, mass=1.0, g=9.81, speed=1.0) -> dict:
     """Exercise 12.23: which of slide / tip / slide-and-tip is quasistatically consistent?
 
@@ -795,12 +800,7 @@ def pushed_box_outcomes(width, height, push_height, mu, *, mass=1.0, g=9.81, spe
     >>> sorted(pushed_box_outcomes(1.0, 2.0, 1.5, 0.2))
     ['slide']
     """
-    w = as_scalar(width, "width", positive=True)
-    h = as_scalar(height, "height", positive=True)
-    yp = as_scalar(push_height, "push_height", positive=True)
-    if yp > h:
-        raise ValueError(f"push_height must be at most height ({h:g}), got {yp:g}")
-    mu = as_scalar(mu, "mu", minimum=0.0)
+    w, h, yp, mu = pushed_box_input(width, height, push_height, mu)
     v = as_scalar(speed, "speed", positive=True)
     contacts = [
         MotionContact((0.0, yp), (1.0, 0.0), 0.0, twist=(0.0, v, 0.0), name="finger"),

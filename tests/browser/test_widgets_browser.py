@@ -99,6 +99,14 @@ def click_data_point(page, view, q):
     page.locator(".grasping-picture canvas").last.click(position=canvas_position(view, q))
 
 
+def add_contact_by_click(page, view, model, q, verdict):
+    """The add tool and a click at data point q, mirrored in the model; waits for the verdict text."""
+    choose_tool(page, "add contact")
+    click_data_point(page, view, q)
+    model.add_contact(q)
+    wait_until(lambda: text_of(page, "grasping-status") == model.verdict(), what=verdict)
+
+
 def drag_data_points(page, view, start, end, steps=8):
     """Press at one data point, move to another in small steps, release: a mouse drag."""
     box = page.locator(".grasping-picture canvas").last.bounding_box()
@@ -212,11 +220,8 @@ def test_cor_widget_draws_what_the_model_says(lab, page, screenshots):
     assert plus >= ABSENT and minus >= ABSENT
 
     # the add tool and a click on the body's upper-left edge: a fourth contact closes the body (Figure 12.13)
-    choose_tool(page, "add contact")
-    click_data_point(page, view, (-0.25, 1.125))
-    model.add_contact((-0.25, 1.125))
+    add_contact_by_click(page, view, model, (-0.25, 1.125), "form closure")
     assert model.closed
-    wait_until(lambda: text_of(page, "grasping-status") == model.verdict(), what="form closure")
     (plus, minus), _ = wait_for_shading(page, view, screenshots, "cor_4_form_closure")
     assert plus < ABSENT and minus < ABSENT
     options = page.locator(".widget-dropdown", has_text="contact").first.locator("option").all_inner_texts()
@@ -257,11 +262,8 @@ def test_moment_label_widget_draws_what_the_model_says(lab, page, screenshots):
     wait_until(lambda: "label '−'" in text_of(page, "grasping-readout"), what="the label readout")
 
     # a third finger pressing down on the slab: force closure, no label left anywhere
-    choose_tool(page, "add contact")
-    click_data_point(page, view, (-2.0, 0.0))
-    model.add_contact((-2.0, 0.0))
+    add_contact_by_click(page, view, model, (-2.0, 0.0), "force closure")
     assert model.force_closure
-    wait_until(lambda: text_of(page, "grasping-status") == model.verdict(), what="force closure")
     (plus, minus), _ = wait_for_shading(page, view, screenshots, "ml_2_force_closure")
     assert plus < ABSENT and minus < ABSENT
 

@@ -11,7 +11,7 @@ from grasping import scenes
 
 from ..checking import Case, short
 from ._draw import balanced
-from .form_closure import _contacts_on, _free_motion_margin, _polygon_name, _random_polygon
+from .form_closure import _clear_case, _contacts_on, _polygon_name, _random_polygon
 
 
 def _given(points, normals, mu=None) -> str:
@@ -65,12 +65,8 @@ def spatial_form_hidden(rng: np.random.Generator, count: int = 20) -> list[Case]
         k = int(rng.integers(5, 11))
         P, N = _contacts_on_polyhedron(rng, verts, hull, k)
         F = g.contact_wrenches(P, N)
-        shape = f"{k} contacts on a {len(hull.simplices)}-faced polyhedron"
-        if g.form_closure(F):
-            return _spatial_case(P, N, f"{shape}, in form closure") if want_true and g.grasp_quality(F) >= 0.02 else None
-        if want_false and (k < 7 or _free_motion_margin(F) >= 0.05):
-            return _spatial_case(P, N, f"{shape}, not in form closure")
-        return None
+        return _clear_case(F, f"{k} contacts on a {len(hull.simplices)}-faced polyhedron",
+                           lambda kind: _spatial_case(P, N, kind), want_true, want_false, too_few=k < 7)
 
     return balanced(rng, count, draw, what="spatial grasps")
 

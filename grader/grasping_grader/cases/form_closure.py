@@ -70,6 +70,19 @@ def _free_motion_margin(F: np.ndarray) -> float:
     return float(-res.fun) if res.status == 0 else 0.0
 
 
+def _clear_case(F, shape: str, make, want_true: bool, want_false: bool, *, too_few: bool):
+    """``make(kind)`` for a grasp kept away from the closure boundary, if its kind is still wanted.
+
+    Closed grasps must have a grasp metric of at least 0.02; open ones a free motion with a
+    margin of at least 0.05, unless they have too few contacts to close at all. Otherwise None.
+    """
+    if g.form_closure(F):
+        return make(f"{shape}, in form closure") if want_true and g.grasp_quality(F) >= 0.02 else None
+    if want_false and (too_few or _free_motion_margin(F) >= 0.05):
+        return make(f"{shape}, not in form closure")
+    return None
+
+
 def hidden_cases(rng: np.random.Generator, count: int = 20) -> list[Case]:
     """Random grasps, half in form closure and half not, none within rounding of the boundary.
 
@@ -93,11 +106,7 @@ def hidden_cases(rng: np.random.Generator, count: int = 20) -> list[Case]:
         k = int(rng.integers(3, 7))
         pts, nrm = _contacts_on(poly, k, rng)
         F = g.contact_wrenches(pts, nrm)
-        shape = f"{k} contacts on a {_polygon_name(len(poly))}"
-        if g.form_closure(F):
-            return _case(pts, nrm, f"{shape}, in form closure") if want_true and g.grasp_quality(F) >= 0.02 else None
-        if want_false and (k < 4 or _free_motion_margin(F) >= 0.05):
-            return _case(pts, nrm, f"{shape}, not in form closure")
-        return None
+        return _clear_case(F, f"{k} contacts on a {_polygon_name(len(poly))}", lambda kind: _case(pts, nrm, kind),
+                           want_true, want_false, too_few=k < 4)
 
     return balanced(rng, count, draw, what="random grasps")

@@ -4,16 +4,10 @@ from __future__ import annotations
 
 from ..cases import closure_programs as _programs
 from ..cases import form_closure as _form_closure
-from ..checking import Score, run_cases, same_bool
-from ..context import GradingContext, current_context
+from ..checking import Score, book_or_hidden, same_bool
+from ..context import GradingContext
 
 __all__ = ["planar_form_closure", "spatial_form_closure", "planar_force_closure", "spatial_force_closure"]
-
-
-def _cases_arg(cases: str) -> str:
-    if cases not in ("book", "hidden"):
-        raise ValueError(f"cases must be 'book' or 'hidden', got {cases!r}")
-    return cases
 
 
 def planar_form_closure(fn, *, points: float, cases: str = "book", context: GradingContext | None = None) -> Score:
@@ -30,26 +24,13 @@ def planar_form_closure(fn, *, points: float, cases: str = "book", context: Grad
     context : GradingContext, optional
         Who is graded; read from the running notebook when omitted.
     """
-    if _cases_arg(cases) == "book":
-        return run_cases("planar form closure, book cases", fn, _form_closure.book_cases(),
-                         points=points, hidden=False, compare=same_bool, forbid="grasping")
-    ctx = context or current_context()
-    if ctx.secret is None:
-        print("(no grading secret here: these hidden cases use a development seed)")
-    return run_cases("planar form closure, hidden cases", fn,
-                     _form_closure.hidden_cases(ctx.rng("planar_form_closure")),
-                     points=points, hidden=True, compare=same_bool)
+    return _closure_check("planar form closure", fn, _form_closure.book_cases, _form_closure.hidden_cases,
+                          "planar_form_closure", points, cases, context)
 
 
 def _closure_check(label, fn, book, hidden, check_id, points, cases, context):
-    if _cases_arg(cases) == "book":
-        return run_cases(f"{label}, book cases", fn, book(), points=points, hidden=False, compare=same_bool,
-                         forbid="grasping")
-    ctx = context or current_context()
-    if ctx.secret is None:
-        print("(no grading secret here: these hidden cases use a development seed)")
-    return run_cases(f"{label}, hidden cases", fn, hidden(ctx.rng(check_id)), points=points, hidden=True,
-                     compare=same_bool)
+    return book_or_hidden(label, fn, book, hidden, check_id, points=points, cases=cases, context=context,
+                          compare=same_bool)
 
 
 def spatial_form_closure(fn, *, points: float, cases: str = "book", context: GradingContext | None = None) -> Score:

@@ -9,9 +9,8 @@ from functools import partial
 import numpy as np
 
 from ..cases import programs as _programs
-from ..checking import Score, run_cases, same_bool
-from ..context import GradingContext, current_context
-from .closure import _cases_arg
+from ..checking import Score, book_or_hidden, same_bool
+from ..context import GradingContext
 
 __all__ = ["meter_stick_simulation", "assembly_stability", "trajectory_stability"]
 
@@ -23,15 +22,8 @@ STICK_TIMES = 20
 
 
 def _run(label, fn, book, hidden, check_id, points, cases, context, compare, hidden_compare=None):
-    """The book's cases (visible, full feedback) or this student's hidden cases (kinds only)."""
-    if _cases_arg(cases) == "book":
-        return run_cases(f"{label}, book cases", fn, book(), points=points, hidden=False, compare=compare,
-                         forbid="grasping")
-    ctx = context or current_context()
-    if ctx.secret is None:
-        print("(no grading secret here: these hidden cases use a development seed)")
-    return run_cases(f"{label}, hidden cases", fn, hidden(ctx.rng(check_id)), points=points, hidden=True,
-                     compare=hidden_compare or compare)
+    return book_or_hidden(label, fn, book, hidden, check_id, points=points, cases=cases, context=context,
+                          compare=compare, hidden_compare=hidden_compare)
 
 
 # --- Exercise 12.29 -------------------------------------------------------------------------------

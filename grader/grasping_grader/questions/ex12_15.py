@@ -11,6 +11,7 @@ import numpy as np
 
 import grasping as g
 from grasping import scenes, tolerances
+from grasping._numerics import bisect_switch
 
 from ._base import Question
 
@@ -33,13 +34,7 @@ def first_true(holds, lo: float, hi: float) -> float:
     """
     if holds(lo) or not holds(hi):
         raise ValueError(f"the property must be false at {lo:g} and true at {hi:g}")
-    width = tolerances.ZERO * (hi - lo)
-    while hi - lo > width:
-        mid = 0.5 * (lo + hi)
-        if holds(mid):
-            hi = mid
-        else:
-            lo = mid
+    lo, hi = bisect_switch(holds, lo, hi, tolerances.ZERO * (hi - lo))
     return 0.5 * (lo + hi)
 
 

@@ -218,6 +218,12 @@ class Scene:
         return contact_wrenches(self.points, self.normals)
 
 
+def _fingertip(point, normal, length, length_name: str):
+    """A fingertip's contact point, unit pushing direction and (positive) size, checked."""
+    return (as_vector(point, "point", sizes=(2,)), as_unit(normal, "normal", sizes=(2,)),
+            as_scalar(length, length_name, positive=True))
+
+
 def triangle_finger(point, normal, size: float = 0.35, name: str = "") -> Finger:
     """A triangular fingertip whose tip touches ``point`` and pushes along ``normal``.
 
@@ -248,9 +254,7 @@ def triangle_finger(point, normal, size: float = 0.35, name: str = "") -> Finger
     >>> [tuple(map(float, v)) for v in f.shape.vertices]
     [(0.0, 0.0), (-0.225, -0.5), (0.225, -0.5)]
     """
-    p = as_vector(point, "point", sizes=(2,))
-    n = as_unit(normal, "normal", sizes=(2,))
-    size = as_scalar(size, "size", positive=True)
+    p, n, size = _fingertip(point, normal, size, "size")
     t = np.array([-n[1], n[0]])
     back = p - size * n
     verts = (tuple(p), tuple(back + 0.45 * size * t), tuple(back - 0.45 * size * t))
@@ -287,7 +291,5 @@ def disk_finger(point, normal, radius: float = 0.12, name: str = "") -> Finger:
     >>> [float(x) for x in f.shape.center], f.shape.radius
     ([0.0, -0.12], 0.12)
     """
-    p = as_vector(point, "point", sizes=(2,))
-    n = as_unit(normal, "normal", sizes=(2,))
-    radius = as_scalar(radius, "radius", positive=True)
+    p, n, radius = _fingertip(point, normal, radius, "radius")
     return Finger(Circle(tuple(map(float, p - radius * n)), radius), name=name)

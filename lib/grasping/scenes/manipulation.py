@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_scalar
+from ..mechanics import pushed_box_input
 from ._model import Body, Box, Circle, Contact, Finger, Polygon, Scene, disk_finger
 
 __all__ = [
@@ -360,12 +361,7 @@ def pushed_box(width: float = 1.0, height: float = 1.0, push_height: float = 0.8
     >>> [c.name for c in pushed_box().contacts]
     ['finger', 'left corner', 'right corner']
     """
-    width = as_scalar(width, "width", positive=True)
-    height = as_scalar(height, "height", positive=True)
-    push_height = as_scalar(push_height, "push_height", positive=True)
-    if push_height > height:
-        raise ValueError(f"push_height must be at most height ({height:g}), got {push_height:g}")
-    mu = as_scalar(mu, "mu", minimum=0.0)
+    width, height, push_height, mu = pushed_box_input(width, height, push_height, mu)
     box = Polygon(((0.0, 0.0), (width, 0.0), (width, height), (0.0, height)))
     table = Polygon(((-0.6, -0.2), (width + 0.6, -0.2), (width + 0.6, 0.0), (-0.6, 0.0)))
     return Scene(

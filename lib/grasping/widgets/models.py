@@ -339,6 +339,19 @@ class _ContactModel:
         return best[1] + 0.0, best[2] + 0.0
 
     # ---- sketch
+    def _validate_sketch(self, sketch) -> list:
+        """The sketch items checked and normalised (each model knows its own kind of item)."""
+        raise NotImplementedError
+
+    def _add_to_sketch(self, item: dict):
+        self._sketch.append(self._validate_sketch([item])[0])
+        self._changed("sketch")
+
+    def load_sketch(self, sketch):
+        """Replace the sketch by stored plain data (as returned by :meth:`answer`)."""
+        self._sketch = self._validate_sketch(sketch)
+        self._changed("sketch")
+
     def answer(self) -> list:
         """The sketch as plain data (a deep copy): the list of placed, labelled items."""
         return copy.deepcopy(self._sketch)
@@ -775,20 +788,14 @@ class CoRModel(_ContactModel):
     # ---- sketch
     def place(self, point, sign, mode: str = ""):
         """Add a labelled CoR to the sketch: ``sign`` '+', '-' or '±' and the claimed ``mode``."""
-        item = validate_cor_sketch([{"point": point, "sign": sign, "mode": mode}])[0]
-        self._sketch.append(item)
-        self._changed("sketch")
+        self._add_to_sketch({"point": point, "sign": sign, "mode": mode})
 
     def place_translation(self, direction, mode: str = ""):
         """Add a labelled translation (a CoR at infinity, sign '0') to the sketch."""
-        item = validate_cor_sketch([{"direction": direction, "sign": "0", "mode": mode}])[0]
-        self._sketch.append(item)
-        self._changed("sketch")
+        self._add_to_sketch({"direction": direction, "sign": "0", "mode": mode})
 
-    def load_sketch(self, sketch):
-        """Replace the sketch by stored plain data (as returned by :meth:`answer`)."""
-        self._sketch = validate_cor_sketch(sketch)
-        self._changed("sketch")
+    def _validate_sketch(self, sketch) -> list:
+        return validate_cor_sketch(sketch)
 
     def grade(self, *, tol: float = 0.1, required="signs") -> dict:
         """Grade the current sketch against the library (see :func:`grade_cor_sketch`)."""
@@ -1126,14 +1133,10 @@ class MomentLabelModel(_ContactModel):
     # ---- sketch
     def place(self, point, label):
         """Add a labelled point to the sketch: ``label`` '+', '-', '±' or '' (no label)."""
-        item = validate_moment_label_sketch([{"point": point, "label": label}])[0]
-        self._sketch.append(item)
-        self._changed("sketch")
+        self._add_to_sketch({"point": point, "label": label})
 
-    def load_sketch(self, sketch):
-        """Replace the sketch by stored plain data (as returned by :meth:`answer`)."""
-        self._sketch = validate_moment_label_sketch(sketch)
-        self._changed("sketch")
+    def _validate_sketch(self, sketch) -> list:
+        return validate_moment_label_sketch(sketch)
 
     def grade(self, *, tol: float = 0.1, required="labels") -> dict:
         """Grade the current sketch against the library (see :func:`grade_moment_label_sketch`)."""

@@ -83,8 +83,14 @@ class _Widget(W.VBox):
             # ipympl's canvas and manager, made directly: pyplot never holds this figure, so it goes
             # when the widget goes (no "more than 20 figures" warning in a long session), and the
             # canvas is shown inside this widget, not by pyplot
-            from ipympl.backend_nbagg import Canvas, FigureManager
+            import matplotlib
             from matplotlib.figure import Figure
+
+            before = matplotlib.get_backend()
+            from ipympl.backend_nbagg import Canvas, FigureManager
+
+            if matplotlib.get_backend() != before:  # importing ipympl's backend selects it for pyplot:
+                matplotlib.use(before)               # leave the notebook's own backend as it was
 
             fig = Figure(figsize=figsize)
             canvas = Canvas(fig)
